@@ -31,9 +31,7 @@ inline Rates evaluate(BuiltScene& b) {
   walls.rebuild(b.s, 0.0, kernel.support() * 1.1);
   PairList pairs;
   build_pair_list(b.s, kernel.support() * 1.1, pairs);
-  InteractionDriver drv({b.c.scene.geometry, b.c.numerics.reconstruction, b.c.numerics.limiter,
-                         b.c.numerics.artificial_stress, b.c.scene.spacing},
-                        kernel);
+  InteractionDriver drv(interaction_options(b.c), kernel);
   Rates r;
   drv.compute(b.s, pairs, walls, r);
   b.s.clear_ghosts();

@@ -7,9 +7,13 @@
 // (= I in the continuum). So the discrete answer is −α (1 + M_yy) exactly; M_yy is
 // computed here independently from the kernel on the bare lattice, and |M_yy − 1| < 1 %
 // (test_kernel) bounds the error against the continuum −2α.
+// The deviator's L (numerics.deviator_rate = "gradient", the default) is the corrected
+// gradient, exact for a linear field: L_yy = α to round-off; with "contact" it is the lattice
+// sum α M_yy.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "rate_probe.hpp"
 #include "scenes.hpp"
@@ -32,11 +36,14 @@ double lattice_moment_yy(const Kernel& k, double dx) {
   return m;
 }
 
-class Homologous : public ::testing::TestWithParam<Reconstruction> {};
+class Homologous
+    : public ::testing::TestWithParam<std::tuple<Reconstruction, DeviatorRate>> {};
 
 TEST_P(Homologous, DensityRateAndHoopStrainExactForEveryInteriorParticle) {
   Case c = base_case(Geometry::axisymmetric, kDx, 1e-6, {elastic_material()});
-  c.numerics.reconstruction = GetParam();
+  c.numerics.reconstruction = std::get<0>(GetParam());
+  c.numerics.deviator_rate = std::get<1>(GetParam());
+  const bool corrected = c.numerics.deviator_rate == DeviatorRate::gradient;
   const double R = 12 * kDx;
   c.bodies.push_back(rectangle("rod", "elastic", 0, 30 * kDx, 0, R));
   BuiltScene b = build(c);
@@ -57,7 +64,8 @@ TEST_P(Homologous, DensityRateAndHoopStrainExactForEveryInteriorParticle) {
     ASSERT_NEAR(rate, -alpha * (1.0 + myy), 1e-10 * alpha) << "y/Δ = " << y / kDx;
     ASSERT_NEAR(rate, -2.0 * alpha, 1e-2 * alpha);
     ASSERT_NEAR(r.Lzz[k], alpha, 1e-12 * alpha);
-    ASSERT_NEAR(r.Lyy[k], alpha * myy, 1e-10 * alpha);
+    ASSERT_NEAR(r.Lyy[k], corrected ? alpha : alpha * myy, 1e-10 * alpha);
+    ASSERT_NEAR(r.Lxx[k], 0.0, 1e-10 * alpha);
     ASSERT_NEAR(r.ax[k], 0.0, 1e-6);  // no stress, no force
   }
   EXPECT_GT(checked, 100u);
@@ -65,7 +73,10 @@ TEST_P(Homologous, DensityRateAndHoopStrainExactForEveryInteriorParticle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Reconstructions, Homologous,
-                         ::testing::Values(Reconstruction::first_order, Reconstruction::muscl));
+                         ::testing::Combine(::testing::Values(Reconstruction::first_order,
+                                                              Reconstruction::muscl),
+                                            ::testing::Values(DeviatorRate::gradient,
+                                                              DeviatorRate::contact)));
 
 }  // namespace
 }  // namespace shard

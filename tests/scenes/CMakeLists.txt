@@ -25,22 +25,17 @@ add_test(NAME scenes.bc4_coarse.run
 set_tests_properties(scenes.bc4_coarse.run PROPERTIES FIXTURES_SETUP scenes_bc4_coarse TIMEOUT 300)
 
 if(SHARD_SYSTEM_PYTHON)
-  # Arrival within 2 % of 10.32 mm / c_L (passes: +0.8 %). The amplitude is checked by the
-  # next test, which is DISABLED, not loosened: the measured precursor is 8.4 % below the
-  # impedance-match value (issue 4 stays open; README "B4C plate impact" gives the analysis:
-  # the hypoelastic deviator reaches the JH-2 surface at σ_x ≈ 18.0 GPa, not HEL = 19.0, and
-  # explicit JH-2 damages isolated particles behind the front).
-  add_test(NAME scenes.bc4_coarse.precursor_arrival
-           COMMAND ${SHARD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_plate_precursor.py ${SHARD_BC4_COARSE}
-                   --postprocess ${PROJECT_SOURCE_DIR}/postprocess --case bc4
-                   --amplitude-tol 1.0 --arrival-tol 0.02)
-  set_tests_properties(scenes.bc4_coarse.precursor_arrival PROPERTIES FIXTURES_REQUIRED scenes_bc4_coarse TIMEOUT 60)
-  add_test(NAME scenes.bc4_coarse.precursor_amplitude
+  # Precursor at A against the impedance match computed by postprocess/impedance_match.py
+  # from the library constants (0.738 km/s, σ_HEL of B4C transmitted into LiF): amplitude
+  # within 5 % and arrival within 2 % of 10.32 mm / c_L, the issue's tolerances. The
+  # amplitude passes since the deviator is driven by the corrected velocity gradient
+  # (numerics.deviator_rate, README "Method choices"); with method.md's contact L it is 8 %
+  # low (the strip leaves uniaxial strain, tests/numerics/test_uniaxial_strain.cpp).
+  add_test(NAME scenes.bc4_coarse.precursor
            COMMAND ${SHARD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_plate_precursor.py ${SHARD_BC4_COARSE}
                    --postprocess ${PROJECT_SOURCE_DIR}/postprocess --case bc4
                    --amplitude-tol 0.05 --arrival-tol 0.02)
-  set_tests_properties(scenes.bc4_coarse.precursor_amplitude PROPERTIES FIXTURES_REQUIRED scenes_bc4_coarse
-                       TIMEOUT 60 DISABLED TRUE)
+  set_tests_properties(scenes.bc4_coarse.precursor PROPERTIES FIXTURES_REQUIRED scenes_bc4_coarse TIMEOUT 60)
   add_test(NAME scenes.impedance_match_table
            COMMAND ${SHARD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_impedance_match.py
                    ${PROJECT_SOURCE_DIR}/postprocess)

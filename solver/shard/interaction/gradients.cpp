@@ -13,6 +13,7 @@ void InteractionDriver::compute_gradients(const ParticleStore& s, const PairList
   const std::size_t n = s.size();
   const std::size_t no = s.n_owned;
   grad_.resize(n);
+  grad_valid_.resize(no);
   const PackedParticle* P = packed_.data();
   const Kernel kern = kernel_;
   const double support2 = kern.support() * kern.support();
@@ -59,8 +60,10 @@ void InteractionDriver::compute_gradients(const ParticleStore& s, const PairList
     // the particle has too few neighbours for a meaningful gradient.
     if (!(std::fabs(det) > 0.05)) {
       g = FieldGradients{};
+      grad_valid_[k] = 0;
       return;
     }
+    grad_valid_[k] = 1;
     const Mat2 Minv = M.inverse();
     // raw_q = M g  →  g = M⁻¹ raw_q (exact for linear fields).
     auto grad = [&](int f) { return Vec2(Minv * Vec2(m[4 + 2 * f], m[5 + 2 * f])); };

@@ -34,7 +34,9 @@ void InteractionDriver::compute(const ParticleStore& s, const PairList& pairs,
   } else {
     art_.clear();
   }
+  const bool gradient_deviator = s.has_deviator && opt_.deviator_rate == DeviatorRate::gradient;
   if (opt_.reconstruction == Reconstruction::first_order) {
+    if (gradient_deviator) compute_gradients(s, pairs, b);
     pair_pass<FirstOrder>(s, pairs, out);
   } else {
     compute_gradients(s, pairs, b);
@@ -43,6 +45,7 @@ void InteractionDriver::compute(const ParticleStore& s, const PairList& pairs,
     else
       pair_pass<MusclVanLeer>(s, pairs, out);
   }
+  if (gradient_deviator) use_gradient_for_deviator(s, out);
   if (opt_.geometry == Geometry::axisymmetric) source_terms(s, out);
 }
 
@@ -127,6 +130,21 @@ void InteractionDriver::pair_pass(const ParticleStore& s, const PairList& pairs,
     out.Lyy[k] = m[7];
   };
   accumulate_pairs<K>(no, pairs.size(), thread_acc_, pair_fn, store_fn);
+}
+
+void InteractionDriver::use_gradient_for_deviator(const ParticleStore& s, Rates& out) const {
+  // NumericsOptions::deviator_rate: the deviatoric rate and spin from the corrected velocity
+  // gradient; the trace seen by the density stays the contact one (drho is untouched). A
+  // particle with too few neighbours for a gradient keeps its contact L.
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < s.n_owned; ++k) {
+    if (!grad_valid_[k]) continue;
+    const Mat2& g = grad_[k].dv;
+    out.Lxx[k] = g(0, 0);
+    out.Lxy[k] = g(0, 1);
+    out.Lyx[k] = g(1, 0);
+    out.Lyy[k] = g(1, 1);
+  }
 }
 
 void InteractionDriver::source_terms(const ParticleStore& s, Rates& out) const {

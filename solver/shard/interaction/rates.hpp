@@ -29,7 +29,7 @@ struct Rates {
   std::vector<double> hx, hy;         // dv/dt from the hoop terms (axisymmetric only)
   std::vector<double> power;          // contact power per unit mass (pair sums)
   std::vector<double> de_hoop;        // hoop work per unit mass (axisymmetric only)
-  std::vector<double> Lxx, Lxy, Lyx, Lyy;  // L_ab = ∂v_a/∂x_b from the contact velocities
+  std::vector<double> Lxx, Lxy, Lyx, Lyy;  // L_ab = ∂v_a/∂x_b: contact velocities, or the corrected gradient (deviator_rate)
   std::vector<double> Lzz;            // v_y / y (axisymmetric), 0 planar
   void resize(std::size_t n, bool axisymmetric);
   /// Total acceleration of particle k.
@@ -59,7 +59,14 @@ struct InteractionOptions {
   Limiter limiter = Limiter::minmod;
   double artificial_stress = 0.0;  // Gray–Monaghan ε (0 = off)
   double spacing = 0.0;            // Δ, for the artificial-stress ratio W(r)/W(Δ)
+  DeviatorRate deviator_rate = DeviatorRate::gradient;  // case.hpp
 };
+
+/// The interaction options a case asks for (one place, for the solver and the tests).
+inline InteractionOptions interaction_options(const Case& c) {
+  return {c.scene.geometry, c.numerics.reconstruction, c.numerics.limiter,
+          c.numerics.artificial_stress, c.scene.spacing, c.numerics.deviator_rate};
+}
 
 class InteractionDriver {
  public:
@@ -84,12 +91,15 @@ class InteractionDriver {
   template <class Recon>
   void pair_pass(const ParticleStore& s, const PairList& pairs, Rates& out);
   void source_terms(const ParticleStore& s, Rates& out) const;
+  /// Replace L of the owned particles by their corrected velocity gradient (deviator_rate).
+  void use_gradient_for_deviator(const ParticleStore& s, Rates& out) const;
 
   InteractionOptions opt_;
   Kernel kernel_;
   std::vector<PackedParticle> packed_;
   std::vector<ArtificialStress> art_;  // per particle, only when ε > 0
   std::vector<FieldGradients> grad_;
+  std::vector<unsigned char> grad_valid_;  // owned: the correction matrix was invertible
   std::vector<std::vector<double>> thread_acc_;  // per-thread accumulators, reused
 };
 

@@ -13,6 +13,10 @@ namespace shard {
 enum class KernelKind { wendland_c2, cubic_spline };
 enum class Reconstruction { first_order, muscl };
 enum class Limiter { minmod, van_leer };
+/// Which velocity gradient drives the deviator (method.md §6): `gradient` = the
+/// kernel-corrected gradient of the particle velocities within the body [choice, changed with
+/// evidence, README "Method choices"]; `contact` = method.md §3's L = 2ΣV(v*−v)⊗|W'|n.
+enum class DeviatorRate { gradient, contact };
 
 struct SceneOptions {
   std::string title;
@@ -34,6 +38,11 @@ struct NumericsOptions {
   Limiter limiter = Limiter::minmod;
   Jh2Update jh2_update = Jh2Update::explicit_lagged;
   double artificial_stress = 0.0;  // Gray–Monaghan ε; 0 = off
+  // The density (trace) always comes from the contact velocities (method.md §3); this picks
+  // the gradient behind the deviatoric rate and the spin. The contact L carries the Riemann
+  // jump terms, which at a plane front give oblique pairs a lateral strain rate that is not
+  // there (1D strain: S_yy ≠ S_zz), so the corrected gradient is the default.
+  DeviatorRate deviator_rate = DeviatorRate::gradient;
 
   bool operator==(const NumericsOptions&) const = default;  // added: round-trip tests
 };

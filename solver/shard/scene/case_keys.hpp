@@ -10,7 +10,8 @@ inline constexpr std::string_view kTopKeys[] = {"scene", "numerics", "output", "
 inline constexpr std::string_view kSceneKeys[] = {"title", "geometry", "spacing", "end_time"};
 inline constexpr std::string_view kNumericsKeys[] = {"kernel",     "h_over_spacing", "cfl",
                                                      "reconstruction", "limiter",
-                                                     "jh2_update", "artificial_stress"};
+                                                     "jh2_update", "artificial_stress",
+                                                     "deviator_rate"};
 inline constexpr std::string_view kOutputKeys[] = {"directory", "interval", "fields",
                                                    "checkpoint_interval", "history_interval"};
 inline constexpr std::string_view kBodyKeys[] = {"name", "material", "shape", "x", "y", "velocity"};

@@ -25,6 +25,8 @@ constexpr std::array<Choice<Reconstruction>, 2> kReconstruction = {
     {{"muscl", Reconstruction::muscl}, {"first_order", Reconstruction::first_order}}};
 constexpr std::array<Choice<Limiter>, 2> kLimiter = {
     {{"minmod", Limiter::minmod}, {"van_leer", Limiter::van_leer}}};
+constexpr std::array<Choice<DeviatorRate>, 2> kDeviatorRate = {
+    {{"gradient", DeviatorRate::gradient}, {"contact", DeviatorRate::contact}}};
 constexpr std::array<Choice<Jh2Update>, 2> kJh2Update = {
     {{"explicit", Jh2Update::explicit_lagged}, {"iterative", Jh2Update::iterative}}};
 
@@ -89,6 +91,7 @@ Case build_case(const toml::table& root, const std::string& file, const std::str
     n.reconstruction = r.opt_choice("reconstruction", kReconstruction).value_or(n.reconstruction);
     n.limiter = r.opt_choice("limiter", kLimiter).value_or(n.limiter);
     n.jh2_update = r.opt_choice("jh2_update", kJh2Update).value_or(n.jh2_update);
+    n.deviator_rate = r.opt_choice("deviator_rate", kDeviatorRate).value_or(n.deviator_rate);
     n.artificial_stress = r.opt_quantity("artificial_stress", Dimension::dimensionless).value_or(n.artificial_stress);
     if (!(n.artificial_stress >= 0)) r.fail("artificial_stress", "must be >= 0");
   }

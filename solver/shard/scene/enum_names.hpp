@@ -15,6 +15,9 @@ inline const char* reconstruction_name(Reconstruction r) {
   return r == Reconstruction::first_order ? "first_order" : "muscl";
 }
 inline const char* limiter_name(Limiter l) { return l == Limiter::van_leer ? "van_leer" : "minmod"; }
+inline const char* deviator_rate_name(DeviatorRate d) {
+  return d == DeviatorRate::contact ? "contact" : "gradient";
+}
 inline const char* jh2_update_name(Jh2Update u) {
   return u == Jh2Update::iterative ? "iterative" : "explicit";
 }

@@ -29,9 +29,7 @@ struct Simulation::Impl {
   Impl(const Case& c, double h_)
       : kernel(c.numerics.kernel, h_),
         boundaries(c.scene.geometry, c.walls),
-        driver(InteractionOptions{c.scene.geometry, c.numerics.reconstruction, c.numerics.limiter,
-                                  c.numerics.artificial_stress, c.scene.spacing},
-               kernel),
+        driver(interaction_options(c), kernel),
         h(h_) {}
 };
 
