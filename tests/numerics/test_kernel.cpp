@@ -60,7 +60,9 @@ TEST_P(KernelTest, LatticeMomentNearIdentityAtDefaultSmoothingLength) {
       mxy += dx * dx * wd * x / r * y;
     }
   std::printf("lattice moment M_xx - 1 = %.3e (kernel %d)\n", mxx - 1.0, static_cast<int>(GetParam()));
-  if (GetParam() == KernelKind::wendland_c2) EXPECT_NEAR(mxx, 1.0, 5e-3);
+  if (GetParam() == KernelKind::wendland_c2) {
+    EXPECT_NEAR(mxx, 1.0, 5e-3);
+  }
   EXPECT_NEAR(mxx, 1.0, 1e-2);
   EXPECT_NEAR(mxy, 0.0, 1e-14);
 }
