@@ -2,3 +2,11 @@
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE shardlib)
 target_compile_options(bench_step PRIVATE ${SHARD_WARNINGS})
+
+# Whole steps on the real scenes (cases/glass_rod_pair.toml, cases/bc4.toml, read through the
+# library's parser) and on an elastic collision scaled to N particles; run_benchmarks.sh runs
+# the matrix into figures/benchmarks.csv.
+add_executable(bench_scenes bench_scenes.cpp)
+target_link_libraries(bench_scenes PRIVATE shardlib)
+target_compile_options(bench_scenes PRIVATE ${SHARD_WARNINGS})
+target_compile_definitions(bench_scenes PRIVATE SHARD_BENCH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -12,7 +12,7 @@
 #include "shard/boundaries/ghosts.hpp"
 #include "shard/interaction/rates.hpp"
 #include "shard/particles/cell_list.hpp"
-#include "../numerics/scenes.hpp"  // the tests' small scenes: one elastic material, rectangles
+#include "elastic_collision.hpp"
 #include "shard/simulation/simulation.hpp"
 
 using namespace shard;
@@ -20,15 +20,7 @@ using namespace shard;
 namespace {
 
 Case scene(std::size_t particles, Reconstruction recon) {
-  using namespace shard::testing;
-  Case c = base_case(Geometry::planar, 1e-4, 1.0, {elastic_material()});
-  c.numerics.reconstruction = recon;
-  // Two equal blocks colliding at 200 m/s, each n/2 particles, aspect 2:1.
-  const auto side = static_cast<double>(std::llround(std::sqrt(particles / 4.0)));
-  const double dx = c.scene.spacing;
-  c.bodies = {rectangle("left", "elastic", -side * dx, 0, 0, 2 * side * dx, Vec2(100, 0)),
-              rectangle("right", "elastic", 0, side * dx, 0, 2 * side * dx, Vec2(-100, 0))};
-  return c;
+  return bench::elastic_collision(particles, recon);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

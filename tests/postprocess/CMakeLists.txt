@@ -6,6 +6,17 @@
 find_program(SHARD_PVPYTHON pvpython)
 find_program(SHARD_XVFB_RUN xvfb-run)
 find_program(SHARD_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+# Speed–accuracy study (issue 7): the Pareto front, the --advice pick and the figure of
+# postprocess/speed_accuracy.py on a synthetic study CSV with a known answer. Needs only
+# Debian's python3 (numpy, matplotlib), so it sits before the ParaView check below.
+if(SHARD_DEBIAN_PYTHON)
+  add_test(NAME postprocess.speed_accuracy_pareto
+           COMMAND ${SHARD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_speed_accuracy.py
+                   ${PROJECT_SOURCE_DIR}/postprocess ${CMAKE_CURRENT_BINARY_DIR}/speed_accuracy)
+  set_tests_properties(postprocess.speed_accuracy_pareto PROPERTIES TIMEOUT 120)
+endif()
+
 if(NOT (SHARD_PVPYTHON AND SHARD_XVFB_RUN AND SHARD_DEBIAN_PYTHON))
   message(STATUS "tests/postprocess: pvpython, xvfb-run or /usr/bin/python3 missing; skipped")
   return()
