@@ -10,6 +10,7 @@ add_library(shard_numerics OBJECT
   integration/time_step.cpp
   simulation/scene_builder.cpp
   simulation/simulation.cpp
+  simulation/reach.cpp
 )
 target_link_libraries(shard_numerics PUBLIC shard_common shard_materials shard_scene OpenMP::OpenMP_CXX)
 target_compile_options(shard_numerics PRIVATE ${SHARD_WARNINGS})

@@ -103,3 +103,10 @@ set_tests_properties(cli.restart_matches_uninterrupted PROPERTIES FIXTURES_SETUP
 shard_cli_input_error(restart_other_scene "--restart" run ${D}/good.toml --out out "--set" "scene.spacing=10 um"
                       --restart ${CMAKE_CURRENT_BINARY_DIR}/restart_chain/restarted/checkpoints/t_1.000000e-08.h5)
 set_tests_properties(cli.input_error.restart_other_scene PROPERTIES FIXTURES_REQUIRED shard_restart_chain)
+
+# A run killed with SIGKILL mid-run (issue 6): the PVD and its frames parse, the newest
+# checkpoint resumes to the end, and the final frame equals the uninterrupted run's.
+add_test(NAME cli.killed_run_resumes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_killed_run.sh $<TARGET_FILE:shard> ${D}/good.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/killed_run)
+set_tests_properties(cli.killed_run_resumes PROPERTIES TIMEOUT 300)

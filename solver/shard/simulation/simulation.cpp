@@ -11,6 +11,7 @@
 #include "shard/interaction/rates.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/particles/cell_list.hpp"
+#include "shard/simulation/reach.hpp"
 #include "shard/simulation/scene_builder.hpp"
 
 namespace shard {
@@ -25,12 +26,14 @@ struct Simulation::Impl {
   Rates rates;          // at the stage state being evaluated
   ParticleStore start;  // owned state at tⁿ (the committed state)
   double h;
+  Reach reach;  // where particles may be (health check; reach.hpp)
 
   Impl(const Case& c, double h_)
       : kernel(c.numerics.kernel, h_),
         boundaries(c.scene.geometry, c.walls),
         driver(interaction_options(c), kernel),
-        h(h_) {}
+        h(h_),
+        reach(c) {}
 };
 
 Simulation::Simulation(const Case& c) : case_(c) {
@@ -220,7 +223,8 @@ void Simulation::advance(double max_dt) {
       value = s.rho[k];
       return "density";
     }
-    return nullptr;
+    // A particle that left every body's reach (outside the reach box, or behind a wall).
+    return im.reach.violation(s.x[k], s.y[k], time_ + dt, value);
   };
   std::size_t first_bad = no;
 #pragma omp parallel for reduction(min : first_bad) schedule(static)
@@ -235,8 +239,10 @@ void Simulation::advance(double max_dt) {
     const std::string body = bodies_[static_cast<std::size_t>(s.body[k])].name;
     const std::int32_t pid = s.id[k];
     std::ostringstream msg;
+    const std::string why = im.reach.explain(s.x[k], s.y[k], time_ + dt);
     msg << "numerical failure: particle " << pid << " of body " << body << ": " << bad << " = "
-        << value << " at step " << step_ + 1 << ", t = " << time_ + dt << " s";
+        << value << (why.empty() ? "" : " (" + why + ")") << " at step " << step_ + 1
+        << ", t = " << time_ + dt << " s";
     s = n;
     throw NumericalFailure(msg.str(), pid, body, bad, value, step_ + 1, time_ + dt);
   }

@@ -66,7 +66,8 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   /// Advance one time step (method.md §8). Throws NumericalFailure on NaN/Inf,
-  /// non-positive density or a collapsed time step; the state is then the last good one.
+  /// non-positive density, a particle out of every body's reach (reach.hpp) or a collapsed
+  /// time step; the state is then the last good one.
   /// `max_dt` caps the step so a caller can land exactly on output or end times.
   void advance(double max_dt = std::numeric_limits<double>::infinity());
 

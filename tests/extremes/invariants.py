@@ -1,0 +1,203 @@
+"""Invariants of a Shard run directory, each against a bound that does not come from the
+solver's own output (issue 6, tests/extremes). measure(run_dir) computes them; check()
+compares them with the bounds and returns the list of violations.
+
+Bounds and where they come from:
+
+* finite fields, rho > 0, 0 <= D <= 1 in every frame: definitions (D is a damage fraction,
+  a density is positive).
+* energy: Σ m (e + v²/2) is conserved by the predictor–corrector itself — the contact powers
+  of a pair cancel and the pair-force work is taken at the mean velocity (README
+  "Energy-exact time stepping"); free-slip walls at rest do no work (the contact point on
+  the wall has u* = 0, τ* = 0, so T*·v* = 0) and neither do bonded walls at rest (u* = 0,
+  w* = 0). What is left is round-off: a step updates each particle's v and e from ~2 × 14
+  pair terms (two stages), so its energy is off by ~30 ε of its own size, and the sum over
+  particles by ~30 ε E. Summed without cancellation over n steps:
+      |E(t) − E(0)| ≤ ENERGY_ULPS_PER_STEP · ε · n · |E(0)|,  ε = 2.2e-16,
+  checked at every history.csv row (n = its step). This holds in planar geometry only: the
+  axisymmetric hoop terms (method.md §4) are each particle's own sources, not pair terms,
+  so there Σ m (e + v²/2) is conserved only to the truncation error, and a test states its
+  own bound (energy_tol) or asserts that the error shrinks under refinement.
+* no interpenetration: a body's particle must not end up inside another body. "Inside" is
+  measured by the colour of its neighbourhood: among the particles within 1.5 Δ of it
+  (itself included; the first ring of the lattice and its diagonals), the fraction that
+  belongs to other bodies. On a flat interface of the square lattice that fraction is 3/9 of
+  the ring (1/3), at a free corner 2/6, for a particle pushed into the other body's bulk it
+  approaches 1; we require ≤ MIXING_LIMIT = 1/2 in every frame — a particle may touch
+  another body but not have more foreign neighbours than its own.
+  Reported, not asserted: the closest approach of two particles of different bodies relative
+  to the cells they represent. Uniaxial compression to ρ shrinks a cell's width along the load
+  from Δ to w = Δ ρ0/ρ (axisymmetric additionally × y0/y), capped at Δ; touching cells of
+  different bodies have centres (w_i + w_j)/2 apart, and min_gap_ratio is the smallest
+  d_ij / ((w_i + w_j)/2). At high impact speed the two interface particles at the free corner
+  of the impact face jet out together and come much closer than touching cells
+  (RELIABILITY.md) without either entering the other body.
+* axis (axisymmetric): every particle at y ≥ 0.1 h after each step (method.md §4: particles
+  closer than 0.1 h are reflected), so in every frame min y ≥ 0.1 h.
+"""
+import math
+
+import numpy as np
+
+import run_reader
+
+EPS = np.finfo(float).eps
+ENERGY_ULPS_PER_STEP = 30.0
+GAP_FRACTION = 0.5      # reported: d_ij ≥ GAP_FRACTION (w_i + w_j)/2 is "cells do not overlap"
+MIXING_LIMIT = 0.5      # asserted: foreign fraction of a particle's 1.5 Δ neighbourhood
+MIXING_RADIUS = 1.5     # × Δ
+
+
+def _frame_health(frame):
+    """(all finite, min density, min D, max D) of one frame."""
+    finite = all(np.all(np.isfinite(v)) for k, v in frame.items()
+                 if isinstance(v, np.ndarray) and v.dtype.kind == "f")
+    D = frame.get("D", np.zeros(1))
+    return finite, float(np.min(frame["density"])), float(np.min(D)), float(np.max(D))
+
+
+def _min_gap(frame, rho0, y0, spacing, axisymmetric):
+    """min over pairs of particles of different bodies of d_ij / Δ and of
+    d_ij / ((w_i + w_j) / 2); (inf, inf) with a single body."""
+    xy = frame["points"][:, :2]
+    body = frame["body"]
+    area_ratio = rho0 / frame["density"]  # planar cell area / Δ²
+    if axisymmetric:
+        area_ratio = area_ratio * y0 / xy[:, 1]
+    w = spacing * np.minimum(1.0, area_ratio)
+    best_d, best_ratio = math.inf, math.inf
+    ids = np.unique(body)
+    for a in range(len(ids)):
+        for b in range(a + 1, len(ids)):
+            ia, ib = np.nonzero(body == ids[a])[0], np.nonzero(body == ids[b])[0]
+            for chunk in np.array_split(ia, max(1, len(ia) // 512)):
+                d = np.linalg.norm(xy[chunk, None, :] - xy[None, ib, :], axis=2)
+                lim = 0.5 * (w[chunk, None] + w[None, ib])
+                best_d = min(best_d, float(d.min()) / spacing)
+                best_ratio = min(best_ratio, float((d / lim).min()))
+    return best_d, best_ratio
+
+
+def _max_foreign_fraction(frame, spacing):
+    """max over particles of the fraction of their neighbours within MIXING_RADIUS Δ (self
+    included) that belong to another body; 0 with a single body."""
+    xy = frame["points"][:, :2]
+    body = frame["body"]
+    if len(np.unique(body)) < 2:
+        return 0.0
+    r2 = (MIXING_RADIUS * spacing) ** 2
+    worst = 0.0
+    idx = np.arange(len(xy))
+    for chunk in np.array_split(idx, max(1, len(idx) // 512)):
+        near = np.sum((xy[chunk, None, :] - xy[None, :, :]) ** 2, axis=2) <= r2
+        foreign = near & (body[chunk, None] != body[None, :])
+        frac = foreign.sum(axis=1) / near.sum(axis=1)
+        worst = max(worst, float(frac.max()))
+    return worst
+
+
+def _max_principal(frame):
+    """Largest principal Cauchy stress (tension positive) and max |σ| over the frame."""
+    s = frame["stress"]  # XX YY ZZ XY YZ XZ
+    c, r = 0.5 * (s[:, 0] + s[:, 1]), np.hypot(0.5 * (s[:, 0] - s[:, 1]), s[:, 3])
+    s1 = np.maximum(c + r, s[:, 2])
+    return float(s1.max()), float(np.abs(s).max())
+
+
+def measure(run_dir):
+    """Everything check() needs and the sweep reports, from the run directory alone."""
+    case = run_reader.read_case(run_dir)
+    summary = run_reader.read_summary(run_dir)
+    spacing = float(case["scene"]["spacing"])
+    axisymmetric = case["scene"]["geometry"] == "axisymmetric"
+    h = float(case["numerics"]["h_over_spacing"]) * spacing
+    frames = run_reader.read_pvd(run_dir)
+    m = {"status": summary["status"], "steps": summary["steps"], "frames": len(frames),
+         "particles": summary["particles"], "spacing": spacing, "h": h,
+         "axisymmetric": axisymmetric, "finite": True, "min_density": math.inf,
+         "min_D": math.inf, "max_D": 0.0, "min_gap": math.inf, "min_gap_ratio": math.inf,
+         "max_foreign_fraction": 0.0,
+         "min_y_over_h": math.inf, "max_speed": 0.0, "max_tension": -math.inf,
+         "max_tension_rel": -math.inf, "min_D_after_t0": math.inf,
+         "min_pressure_after_t0": math.inf}
+    first = None
+    for t, path in frames:
+        f = run_reader.read_vtu(path)
+        o = np.argsort(f["id"])  # align particles with the first frame by id
+        f = {k: (v[o] if isinstance(v, np.ndarray) and v.shape[:1] == o.shape else v)
+             for k, v in f.items()}
+        if first is None:
+            first = f
+        finite, rho_min, d_min, d_max = _frame_health(f)
+        m["finite"] &= finite
+        m["min_density"] = min(m["min_density"], rho_min)
+        m["min_D"] = min(m["min_D"], d_min)
+        m["max_D"] = max(m["max_D"], d_max)
+        if t > 0:
+            m["min_D_after_t0"] = min(m["min_D_after_t0"], d_min)
+            m["min_pressure_after_t0"] = min(m["min_pressure_after_t0"], float(np.min(f["pressure"])))
+        if not finite:
+            continue
+        gap, ratio = _min_gap(f, first["density"], first["points"][:, 1], spacing, axisymmetric)
+        m["min_gap"], m["min_gap_ratio"] = min(m["min_gap"], gap), min(m["min_gap_ratio"], ratio)
+        m["max_foreign_fraction"] = max(m["max_foreign_fraction"], _max_foreign_fraction(f, spacing))
+        if axisymmetric:
+            m["min_y_over_h"] = min(m["min_y_over_h"], float(f["points"][:, 1].min()) / h)
+        m["max_speed"] = max(m["max_speed"], float(np.linalg.norm(f["velocity"], axis=1).max()))
+        if "stress" in f and t > 0:
+            s1, smax = _max_principal(f)
+            m["max_tension"] = max(m["max_tension"], s1)
+            m["max_tension_rel"] = max(m["max_tension_rel"], s1 / smax if smax > 0 else 0.0)
+    hist = run_reader.read_history(run_dir)
+    e0 = hist["total"][0]
+    rel = np.abs(hist["total"] - e0) / abs(e0)
+    m["energy_error"] = float(rel.max())
+    m["energy_error_final"] = float(summary["conservation_errors"]["energy"])
+    m["energy_bound_ratio"] = float(np.max(rel / (ENERGY_ULPS_PER_STEP * EPS * np.maximum(hist["step"], 1.0))))
+    return m
+
+
+def check(m, *, max_speed=None, max_damage=None, failed_material=False, max_tension=None,
+          energy_tol=None, health_only=False, gap=True):
+    """Violations of the bounds (a list of strings; empty = pass). energy_tol replaces the
+    round-off energy bound by |ΔE|/E0 <= energy_tol (required in axisymmetric geometry).
+    Optional physics bounds: max_speed (m/s), max_damage, failed_material (D = 1 and P >= 0
+    everywhere after t = 0: a failed particle of a T = 0 material has the tensile floor
+    −T (1 − D) = 0), max_tension (Pa: no principal stress above it). health_only: only the
+    finite / ρ > 0 / D ∈ [0, 1] checks (the last good state of a failed run); gap=False
+    reports the interpenetration measure without asserting it."""
+    bad = []
+    if not m["finite"]:
+        bad.append("a frame holds NaN/Inf")
+    if not m["min_density"] > 0:
+        bad.append("density %.6g <= 0" % m["min_density"])
+    if not (m["min_D"] >= 0 and m["max_D"] <= 1):
+        bad.append("D outside [0, 1]: %.6g .. %.6g" % (m["min_D"], m["max_D"]))
+    if health_only:
+        return bad
+    if energy_tol is not None:
+        if not m["energy_error"] <= energy_tol:
+            bad.append("energy error %.3g > %g" % (m["energy_error"], energy_tol))
+    elif m["axisymmetric"]:
+        bad.append("axisymmetric run: no round-off energy bound applies, give energy_tol")
+    elif not m["energy_bound_ratio"] <= 1:
+        bad.append("energy error %.3g exceeds %g eps per step (%.3g x the bound)"
+                   % (m["energy_error"], ENERGY_ULPS_PER_STEP, m["energy_bound_ratio"]))
+    if gap and not m["max_foreign_fraction"] <= MIXING_LIMIT:
+        bad.append("bodies interpenetrate: a particle has %.3g of its 1.5-spacing neighbourhood"
+                   " in other bodies (> %g; closest approach d = %.3g spacing)"
+                   % (m["max_foreign_fraction"], MIXING_LIMIT, m["min_gap"]))
+    if m["axisymmetric"] and not m["min_y_over_h"] >= 0.1 * (1 - 1e-9):
+        bad.append("particle at y = %.3g h < 0.1 h" % m["min_y_over_h"])
+    if max_speed is not None and not m["max_speed"] <= max_speed:
+        bad.append("max speed %.6g m/s > %.6g m/s" % (m["max_speed"], max_speed))
+    if max_damage is not None and not m["max_D"] <= max_damage:
+        bad.append("max D %.6g > %.6g" % (m["max_D"], max_damage))
+    if failed_material:
+        if not m["min_D_after_t0"] >= 1.0:
+            bad.append("failed material: D = %.6g < 1 after t = 0" % m["min_D_after_t0"])
+        if not m["min_pressure_after_t0"] >= 0:
+            bad.append("failed material in tension: P = %.6g Pa < 0" % m["min_pressure_after_t0"])
+    if max_tension is not None and not m["max_tension"] <= max_tension:
+        bad.append("max principal stress %.6g Pa > %.6g Pa" % (m["max_tension"], max_tension))
+    return bad
