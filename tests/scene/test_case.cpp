@@ -224,7 +224,7 @@ TEST(CaseErrors, NonPositiveSizesAndRanges) {
   expect_input_error([] { parse("[scene]\nspacing = \"-10 um\"\nend_time = 1e-6\n" + kFlyer); },
                      {"scene.spacing = \"-10 um\"", "must be > 0"});
   expect_input_error([] { parse("[scene]\nspacing = 1e-5\nend_time = 0\n" + kFlyer); }, {"scene.end_time = 0", "> 0"});
-  expect_input_error([] { parse(kValid + "[numerics]\ncfl = 1.2\n"); }, {"numerics.cfl = 1.2", "(0, 1]"});
+  expect_input_error([] { parse(kValid + "[numerics]\ncfl = 1.2\n"); }, {"numerics.cfl = 1.2", "(0, 0.9]"});
   expect_input_error([] { parse(kValid + "[numerics]\ncfl = 0\n"); }, {"numerics.cfl = 0"});
   expect_input_error([] { parse(kValid + "[numerics]\nh_over_spacing = -1.3\n"); }, {"numerics.h_over_spacing = -1.3"});
   expect_input_error([] { parse(kValid + "[numerics]\nartificial_stress = -0.1\n"); }, {"numerics.artificial_stress"});

@@ -77,7 +77,7 @@ TEST(Overrides, LaterWins) {
 TEST(Overrides, ValuesAreValidatedLikeTheFile) {
   expect_input_error([] { bc4({"scene.spacing=\"5 GPa\""}); },
                      {"bc4.toml: scene.spacing = \"5 GPa\"", "wrong dimension", "(from --set)"});
-  expect_input_error([] { bc4({"numerics.cfl=2"}); }, {"numerics.cfl = 2", "(0, 1]"});
+  expect_input_error([] { bc4({"numerics.cfl=2"}); }, {"numerics.cfl = 2", "(0, 0.9]"});
   expect_input_error([] { bc4({"body.flyer.x=[\"0 mm\", \"1 mm\"]"}); }, {"overlaps body"});
 }
 

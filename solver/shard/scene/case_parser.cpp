@@ -87,7 +87,9 @@ Case build_case(const toml::table& root, const std::string& file, const std::str
     n.h_over_spacing = r.opt_quantity("h_over_spacing", Dimension::dimensionless).value_or(n.h_over_spacing);
     if (!(n.h_over_spacing > 0)) r.fail("h_over_spacing", "must be > 0");
     n.cfl = r.opt_quantity("cfl", Dimension::dimensionless).value_or(n.cfl);
-    if (!(n.cfl > 0 && n.cfl <= 1)) r.fail("cfl", "must be in (0, 1]");
+    // Upper bound: the predictor–corrector is stable to CFL 0.95 and breaks at 1.0 (measured,
+    // tests/extremes/run_sweep.py, README "Reliability"); 0.9 keeps a margin.
+    if (!(n.cfl > 0 && n.cfl <= 0.9)) r.fail("cfl", "must be in (0, 0.9]");
     n.reconstruction = r.opt_choice("reconstruction", kReconstruction).value_or(n.reconstruction);
     n.limiter = r.opt_choice("limiter", kLimiter).value_or(n.limiter);
     n.jh2_update = r.opt_choice("jh2_update", kJh2Update).value_or(n.jh2_update);
