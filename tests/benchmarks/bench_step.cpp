@@ -1,6 +1,7 @@
 // Benchmark (not a test): the interaction loop and a whole step on a ~100k-particle elastic
 // scene, at 1 and 2 threads, first order and MUSCL. Prints particle-steps per second.
 // Usage: bench_step [particles=100000] [steps=20] [recon=all|muscl|first_order] [threads=1,2]
+//                   [deviator_rate=gradient|contact]
 #include <omp.h>
 
 #include <chrono>
@@ -19,8 +20,10 @@ using namespace shard;
 
 namespace {
 
-Case scene(std::size_t particles, Reconstruction recon) {
-  return bench::elastic_collision(particles, recon);
+Case scene(std::size_t particles, Reconstruction recon, DeviatorRate rate) {
+  Case c = bench::elastic_collision(particles, recon);
+  c.numerics.deviator_rate = rate;
+  return c;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -36,13 +39,16 @@ int main(int argc, char** argv) {
               "interaction p/s", "step p-steps/s", "bytes/p");
   const std::string which = argc > 3 ? argv[3] : "all";
   const int only_threads = argc > 4 ? std::atoi(argv[4]) : 0;
+  // numerics.deviator_rate: "contact" skips the gradient pass of the first-order scheme.
+  const DeviatorRate rate = argc > 5 && std::string(argv[5]) == "contact" ? DeviatorRate::contact
+                                                                          : DeviatorRate::gradient;
   for (Reconstruction recon : {Reconstruction::first_order, Reconstruction::muscl}) {
     if (which == "muscl" && recon != Reconstruction::muscl) continue;
     if (which == "first_order" && recon != Reconstruction::first_order) continue;
     for (int threads : {1, 2}) {
       if (only_threads && threads != only_threads) continue;
       omp_set_num_threads(threads);
-      const Case c = scene(n, recon);
+      const Case c = scene(n, recon, rate);
       Simulation sim(c);
       for (int w = 0; w < 3; ++w) sim.advance();  // warm up: pair list sizes, caches
       const std::size_t np = sim.particles().n_owned;
@@ -55,7 +61,7 @@ int main(int argc, char** argv) {
       walls.rebuild(s, 0.0, kernel.support() * 1.1);
       PairList pairs;
       build_pair_list(s, kernel.support() * 1.1, pairs);
-      InteractionDriver drv({c.scene.geometry, recon, c.numerics.limiter}, kernel);
+      InteractionDriver drv(interaction_options(c), kernel);
       Rates r;
       drv.compute(s, pairs, walls, r);
       auto t0 = std::chrono::steady_clock::now();
