@@ -48,7 +48,7 @@ shard_extreme(impact.b4c_1000 ${XC}/impact_b4c.toml --set "body.flyer.velocity=[
 # reported: from 1 km/s (glass) and 2 km/s (B4C) the two interface particles at the free
 # corner of the impact face jet out together and close to 0.48 Δ (glass, 1 km/s), 0.11 Δ
 # (B4C, 8 km/s), 0.13 Δ (glass, 8 km/s) and 0.41 Δ (2 µm glass), closer than touching cells,
-# without entering the other body (RELIABILITY.md). At 8 km/s they do enter it (foreign
+# without entering the other body (README "Reliability"). At 8 km/s they do enter it (foreign
 # fraction 0.6 for B4C, 0.8 for glass: the corner jet mixes the two bodies), so those two
 # assertions are kept, DISABLED, not loosened (extremes.impact.*_8000.interpenetration);
 # the runs still assert every other invariant.
@@ -61,7 +61,7 @@ foreach(m b4c glass)
 endforeach()
 
 # Courant number. CFL 0.05 (B4C, 10 m/s, 1 us, ~1900 steps) passes the bounds above.
-# Far above the measured limit (stable at 0.95, broken at 1.0: run_sweep.py, RELIABILITY.md):
+# Far above the measured limit (stable at 0.95, broken at 1.0: run_sweep.py, README "Reliability"):
 # CFL 5 through the shard_cfl_beyond harness (the parser caps numerics.cfl at 0.9) — the
 # instability grows until a particle's position is NaN (step ~160 of the 10 us run; at
 # CFL 1–3 it stays bounded and is NOT detected), which must end in exit 3 with the diagnosis,
@@ -92,7 +92,7 @@ shard_extreme(failed_tension ${XC}/failed_tension.toml --failed-material --max-t
 # halve when Δ halves (measured, max over the record: converging rod 11.7 % -> 3.2 %, elastic
 # rod impact 4.5 % -> 1.4 %), and the coarse run must stay under its measured error
 # rounded up (15 %, 5 %) — a regression bound, not a physical one. The rod impact at 1 km/s does
-# not converge (0.13 / 0.24 / 0.37 % at Δ = 0.1 / 0.05 / 0.025 mm, RELIABILITY.md): it gets a
+# not converge (0.13 / 0.24 / 0.37 % at Δ = 0.1 / 0.05 / 0.025 mm, README "Reliability"): it gets a
 # regression bound of 1 % at Δ = 0.05 mm and the gap is reported (0.30 Δ measured).
 shard_extreme(axis_converging ${XC}/axis_converging.toml --set "scene.spacing=0.1 mm"
               --refine-energy --energy-tol 0.15)

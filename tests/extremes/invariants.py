@@ -31,7 +31,7 @@ Bounds and where they come from:
   different bodies have centres (w_i + w_j)/2 apart, and min_gap_ratio is the smallest
   d_ij / ((w_i + w_j)/2). At high impact speed the two interface particles at the free corner
   of the impact face jet out together and come much closer than touching cells
-  (RELIABILITY.md) without either entering the other body.
+  (README "Reliability") without either entering the other body.
 * axis (axisymmetric): every particle at y ≥ 0.1 h after each step (method.md §4: particles
   closer than 0.1 h are reflected), so in every frame min y ≥ 0.1 h.
 """
