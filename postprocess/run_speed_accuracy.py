@@ -35,8 +35,8 @@ Scenes and error metrics:
           Output: frames every 5 µs only (the metric needs t = 0 and t = 20 µs).
   bc4     cases/bc4.toml coarsened like tests/scenes/CMakeLists.txt does, with a longer record
           (2.5 µs) and an 8 mm LiF window (instead of 24.84 mm; arithmetic at BC4_WINDOW). The
-          strip is whole cells wide: the whole number of rows nearest the case's 50 µm, at
-          least 2 — 80 µm (2 rows) at 40 µm, 40 µm (2 rows) at 20 µm, 50 µm (5 rows) at 10 µm.
+          strip is two rows wide at every spacing (see bc4_strip_rows; the case has five):
+          — 80 µm at 40 µm, 40 µm at 20 µm, 20 µm at 10 µm; probes on the lower row.
           error = the L1 (time-mean) |vx − vx_ref| of probe A over the common record,
           the run interpolated onto the reference's sample times (plate_velocity.py's
           history_difference), m/s. Also precursor_error = amplitude/amplitude_ref − 1 with the
@@ -138,9 +138,15 @@ def _whole_cells(length: float, spacing: float) -> bool:
     return abs(n - round(n)) < 1e-6 * max(1.0, n)
 
 
+BC4_ROWS = 2
+
+
 def bc4_strip_rows(spacing: float) -> int:
-    """Rows of the 1D-strain strip: the whole number nearest 50 µm / Δ, at least 2."""
-    return max(2, round(BC4_STRIP / spacing))
+    """Rows of the 1D-strain strip: two at every spacing, so the study varies only the grid's
+    settings. The row count is itself a setting that matters with the explicit JH-2 update:
+    in a 5-row strip the damage localises across the rows (README "B4C plate impact"),
+    which would dominate every error against a 5-row reference."""
+    return BC4_ROWS
 
 
 def scene_overrides(p: Point, end_time: float) -> tuple[str, list[str], str]:
@@ -165,6 +171,11 @@ def scene_overrides(p: Point, end_time: float) -> tuple[str, list[str], str]:
     sets += [f"body.flyer.y={y}", f"body.target.y={y}", f"body.window.y={y}",
              f'wall[1].point=["0 um",{_um(width)}]',
              f'body.window.x=["10.32 mm",{_mm(BC4_TARGET + BC4_WINDOW)}]', "output.interval=0"]
+    # Probes on the strip's lower row (the case puts them at y = 25 µm, outside a 2-row strip
+    # at 10 µm); in 1D strain every row is alike.
+    yp = _um(0.5 * p.spacing)
+    sets += [f'probe.A.at=["10.315 mm",{yp}]', f'probe.A_lif.at=["10.325 mm",{yp}]',
+             f'probe.mid.at=["5.165 mm",{yp}]']
     notes = (f"strip {width * 1e6:g} um ({rows} rows); LiF window {BC4_WINDOW * 1e3:g} mm; "
              f"record {end_time * 1e6:g} us; probe A")
     return BC4_CASE, sets, notes
