@@ -189,7 +189,8 @@ def plot(rows: list[dict], out: str, cost: str = "wall_seconds") -> None:
         # plain numbers, not 4×10^1, on log axes; minor ticks labelled when under a decade shows
         for axis, values in ((ax.xaxis, [r[cost] for r in cands]), (ax.yaxis, [r["error"] * scale for r in cands])):
             axis.set_major_formatter(FormatStrFormatter("%g"))
-            short = _log_ok(values) and max(values) / min(values) < 30
+            # (cost labels like 4e+06 are too wide for the minor ticks of the x axis)
+            short = axis is ax.yaxis and _log_ok(values) and max(values) / min(values) < 30
             axis.set_minor_formatter(FormatStrFormatter("%g" if short else ""))
         refs = [r for r in rows if r["scene"] == scene and r["is_reference"] == 1]
         metric = cands[0].get("error_metric", "error") if cands else "error"
