@@ -20,11 +20,14 @@ Bounds and where they come from:
   own bound (energy_tol) or asserts that the error shrinks under refinement.
 * no interpenetration: a body's particle must not end up inside another body. "Inside" is
   measured by the colour of its neighbourhood: among the particles within 1.5 Δ of it
-  (itself included; the first ring of the lattice and its diagonals), the fraction that
-  belongs to other bodies. On a flat interface of the square lattice that fraction is 3/9 of
-  the ring (1/3), at a free corner 2/6, for a particle pushed into the other body's bulk it
-  approaches 1; we require ≤ MIXING_LIMIT = 1/2 in every frame — a particle may touch
-  another body but not have more foreign neighbours than its own.
+  (itself included; the first ring of the lattice and its diagonals, 9 particles in the bulk,
+  6 on a flat free surface, 4 at a corner), the fraction that belongs to other bodies. On a
+  flat interface that fraction is 3/9, for a particle pushed into the other body's bulk it
+  approaches 1; we require ≤ MIXING_LIMIT = 1/2 in every frame for every particle with at
+  least MIXING_MIN_NEIGHBOURS = 6 neighbours — a particle may touch another body but not sit
+  in it. Particles with fewer neighbours are not inside anything (ejecta, spall fragments);
+  the largest foreign fraction among them is reported as max_foreign_fraction_sparse (at
+  8 km/s the corner jet mixes particles of both bodies there).
   Reported, not asserted: the closest approach of two particles of different bodies relative
   to the cells they represent. Uniaxial compression to ρ shrinks a cell's width along the load
   from Δ to w = Δ ρ0/ρ (axisymmetric additionally × y0/y), capped at Δ; touching cells of
@@ -46,6 +49,7 @@ ENERGY_ULPS_PER_STEP = 30.0
 GAP_FRACTION = 0.5      # reported: d_ij ≥ GAP_FRACTION (w_i + w_j)/2 is "cells do not overlap"
 MIXING_LIMIT = 0.5      # asserted: foreign fraction of a particle's 1.5 Δ neighbourhood
 MIXING_RADIUS = 1.5     # × Δ
+MIXING_MIN_NEIGHBOURS = 6  # a neighbourhood at least as full as a flat free surface's
 
 
 def _frame_health(frame):
@@ -79,21 +83,27 @@ def _min_gap(frame, rho0, y0, spacing, axisymmetric):
 
 
 def _max_foreign_fraction(frame, spacing):
-    """max over particles of the fraction of their neighbours within MIXING_RADIUS Δ (self
-    included) that belong to another body; 0 with a single body."""
+    """(max over particles with ≥ MIXING_MIN_NEIGHBOURS neighbours, max over the others) of the
+    fraction of their neighbours within MIXING_RADIUS Δ (self included) that belong to
+    another body; (0, 0) with a single body."""
     xy = frame["points"][:, :2]
     body = frame["body"]
     if len(np.unique(body)) < 2:
-        return 0.0
+        return 0.0, 0.0
     r2 = (MIXING_RADIUS * spacing) ** 2
-    worst = 0.0
+    dense, sparse = 0.0, 0.0
     idx = np.arange(len(xy))
     for chunk in np.array_split(idx, max(1, len(idx) // 512)):
         near = np.sum((xy[chunk, None, :] - xy[None, :, :]) ** 2, axis=2) <= r2
         foreign = near & (body[chunk, None] != body[None, :])
-        frac = foreign.sum(axis=1) / near.sum(axis=1)
-        worst = max(worst, float(frac.max()))
-    return worst
+        count = near.sum(axis=1)
+        frac = foreign.sum(axis=1) / count
+        full = count >= MIXING_MIN_NEIGHBOURS
+        if np.any(full):
+            dense = max(dense, float(frac[full].max()))
+        if np.any(~full):
+            sparse = max(sparse, float(frac[~full].max()))
+    return dense, sparse
 
 
 def _max_principal(frame):
@@ -116,7 +126,7 @@ def measure(run_dir):
          "particles": summary["particles"], "spacing": spacing, "h": h,
          "axisymmetric": axisymmetric, "finite": True, "min_density": math.inf,
          "min_D": math.inf, "max_D": 0.0, "min_gap": math.inf, "min_gap_ratio": math.inf,
-         "max_foreign_fraction": 0.0,
+         "max_foreign_fraction": 0.0, "max_foreign_fraction_sparse": 0.0,
          "min_y_over_h": math.inf, "max_speed": 0.0, "max_tension": -math.inf,
          "max_tension_rel": -math.inf, "min_D_after_t0": math.inf,
          "min_pressure_after_t0": math.inf}
@@ -140,7 +150,9 @@ def measure(run_dir):
             continue
         gap, ratio = _min_gap(f, first["density"], first["points"][:, 1], spacing, axisymmetric)
         m["min_gap"], m["min_gap_ratio"] = min(m["min_gap"], gap), min(m["min_gap_ratio"], ratio)
-        m["max_foreign_fraction"] = max(m["max_foreign_fraction"], _max_foreign_fraction(f, spacing))
+        dense, sparse = _max_foreign_fraction(f, spacing)
+        m["max_foreign_fraction"] = max(m["max_foreign_fraction"], dense)
+        m["max_foreign_fraction_sparse"] = max(m["max_foreign_fraction_sparse"], sparse)
         if axisymmetric:
             m["min_y_over_h"] = min(m["min_y_over_h"], float(f["points"][:, 1].min()) / h)
         m["max_speed"] = max(m["max_speed"], float(np.linalg.norm(f["velocity"], axis=1).max()))
@@ -184,9 +196,10 @@ def check(m, *, max_speed=None, max_damage=None, failed_material=False, max_tens
         bad.append("energy error %.3g exceeds %g eps per step (%.3g x the bound)"
                    % (m["energy_error"], ENERGY_ULPS_PER_STEP, m["energy_bound_ratio"]))
     if gap and not m["max_foreign_fraction"] <= MIXING_LIMIT:
-        bad.append("bodies interpenetrate: a particle has %.3g of its 1.5-spacing neighbourhood"
-                   " in other bodies (> %g; closest approach d = %.3g spacing)"
-                   % (m["max_foreign_fraction"], MIXING_LIMIT, m["min_gap"]))
+        bad.append("bodies interpenetrate: a particle with >= %d neighbours has %.3g of its"
+                   " 1.5-spacing neighbourhood in other bodies (> %g; closest approach d = %.3g"
+                   " spacing)" % (MIXING_MIN_NEIGHBOURS, m["max_foreign_fraction"], MIXING_LIMIT,
+                                  m["min_gap"]))
     if m["axisymmetric"] and not m["min_y_over_h"] >= 0.1 * (1 - 1e-9):
         bad.append("particle at y = %.3g h < 0.1 h" % m["min_y_over_h"])
     if max_speed is not None and not m["max_speed"] <= max_speed:

@@ -32,7 +32,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 VELOCITIES = [10, 100, 500, 1000, 2000, 4000, 8000]
 CFLS = [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.5, 2.0, 3.0, 5.0]
 COLUMNS = ["part", "material", "velocity", "cfl", "exit", "status", "steps", "particles", "max_D",
-           "energy_error", "min_gap", "min_gap_ratio", "max_foreign_fraction", "max_speed", "min_density", "l2_vs_cfl_0.05",
+           "energy_error", "min_gap", "min_gap_ratio", "max_foreign_fraction", "max_foreign_fraction_sparse", "max_speed", "min_density", "l2_vs_cfl_0.05",
            "broken", "violations", "failure"]
 
 
@@ -55,6 +55,7 @@ def row(part, material, velocity, cfl, rc, err, run_dir, **bounds):
             "status": m["status"], "steps": m["steps"], "particles": m["particles"],
             "max_D": m["max_D"], "energy_error": m["energy_error"], "min_gap": m["min_gap"],
             "min_gap_ratio": m["min_gap_ratio"], "max_foreign_fraction": m["max_foreign_fraction"],
+            "max_foreign_fraction_sparse": m["max_foreign_fraction_sparse"],
             "max_speed": m["max_speed"],
             "min_density": m["min_density"], "l2_vs_cfl_0.05": "", "broken": "",
             "violations": "; ".join(bad),
