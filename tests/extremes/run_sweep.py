@@ -112,24 +112,30 @@ def main():
     def g(x, fmt="%.3g"):
         return fmt % x if isinstance(x, float) else str(x)
 
-    print("\n### Impact speed (Δ = 0.1 mm, CFL 0.3)\n")
-    print("| material | v (m/s) | status | steps | max D | energy error | min inter-body distance / Δ | max foreign fraction | violations |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for r in rows:
-        if r["part"] == "velocity":
-            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["material"], r["velocity"], r["status"], r["steps"], g(r["max_D"]),
-                g(r["energy_error"]), g(r["min_gap"]), g(r["max_foreign_fraction"]),
-                r["violations"] or "none"))
-    print("\n### CFL (10 m/s impact, 10 us)\n")
-    print("| material | CFL | exit | steps | max D | max speed (m/s) | L2 vs CFL 0.05 | energy error | broken |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for r in rows:
-        if r["part"] == "cfl":
-            print("| %s | %g | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["material"], r["cfl"], r["exit"], r["steps"], g(r["max_D"]), g(r["max_speed"]),
-                g(r["l2_vs_cfl_0.05"]) if r["l2_vs_cfl_0.05"] != "" else "—", g(r["energy_error"]),
-                "yes" if r["broken"] else "no"))
+    def table(title, header, part, cells):
+        print("\n### %s\n" % title)
+        print("| " + " | ".join(header) + " |")
+        print("|" + "---|" * len(header))
+        for r in rows:
+            if r["part"] == part:
+                print("| " + " | ".join(cells(r)) + " |")
+
+    table("Impact speed (Δ = 0.1 mm, CFL 0.3)",
+          ["material", "v (m/s)", "status", "steps", "max D", "energy error",
+           "min inter-body distance / Δ", "max foreign fraction (full / sparse)", "violations"],
+          "velocity",
+          lambda r: [r["material"], str(r["velocity"]), r["status"], str(r["steps"]), g(r["max_D"]),
+                     g(r["energy_error"]), g(r["min_gap"]),
+                     g(r["max_foreign_fraction"]) + " / " + g(r["max_foreign_fraction_sparse"]),
+                     r["violations"] or "none"])
+    table("CFL (10 m/s impact, 10 us)",
+          ["material", "CFL", "exit", "steps", "max D", "max speed (m/s)", "L2 vs CFL 0.05",
+           "energy error", "broken"],
+          "cfl",
+          lambda r: [r["material"], "%g" % r["cfl"], str(r["exit"]), str(r["steps"]), g(r["max_D"]),
+                     g(r["max_speed"]),
+                     g(r["l2_vs_cfl_0.05"]) if r["l2_vs_cfl_0.05"] != "" else "—",
+                     g(r["energy_error"]), "yes" if r["broken"] else "no"])
     r = rows[-1]
     print("\n### Long run\n")
     print("%s steps, %s particles, status %s, energy drift %s, violations: %s" % (
