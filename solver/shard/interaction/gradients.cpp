@@ -9,7 +9,16 @@
 namespace shard {
 
 void InteractionDriver::compute_gradients(const ParticleStore& s, const PairList& pairs,
-                                          const Boundaries& b) {
+                                          const Boundaries& b, bool with_stress) {
+  if (with_stress)
+    gradient_pass<5>(s, pairs, b);
+  else
+    gradient_pass<2>(s, pairs, b);
+}
+
+template <int F>
+void InteractionDriver::gradient_pass(const ParticleStore& s, const PairList& pairs,
+                                      const Boundaries& b) {
   const std::size_t n = s.size();
   const std::size_t no = s.n_owned;
   grad_.resize(n);
@@ -18,8 +27,9 @@ void InteractionDriver::compute_gradients(const ParticleStore& s, const PairList
   const Kernel kern = kernel_;
   const double support2 = kern.support() * kern.support();
   // Accumulators per particle: M (4: M_ab = Σ V_j (∇W)_a (x_ij)_b), then Σ V_j Δq ∇W for
-  // q = vx, vy, σxx, σyy, σxy (2 each).
-  constexpr int K = 14;
+  // the first F of q = vx, vy, σxx, σyy, σxy (2 each): F = 5 for MUSCL, F = 2 when only the
+  // deviator's velocity gradient is wanted (first order).
+  constexpr int K = 4 + 2 * F;
   auto pair_fn = [&](std::size_t p, double* acc) __attribute__((always_inline)) {
     const std::size_t i = static_cast<std::size_t>(pairs.i[p]);
     const std::size_t j = static_cast<std::size_t>(pairs.j[p]);
@@ -43,7 +53,7 @@ void InteractionDriver::compute_gradients(const ParticleStore& s, const PairList
       m[1] += V * gx * dy;
       m[2] += V * gy * dx;
       m[3] += V * gy * dy;
-      for (int f = 0; f < 5; ++f) {
+      for (int f = 0; f < F; ++f) {
         m[4 + 2 * f] += V * dq[f] * gx;
         m[5 + 2 * f] += V * dq[f] * gy;
       }
@@ -69,9 +79,11 @@ void InteractionDriver::compute_gradients(const ParticleStore& s, const PairList
     auto grad = [&](int f) { return Vec2(Minv * Vec2(m[4 + 2 * f], m[5 + 2 * f])); };
     const Vec2 gvx = grad(0), gvy = grad(1);
     g.dv << gvx.x(), gvx.y(), gvy.x(), gvy.y();
-    g.dsxx = grad(2);
-    g.dsyy = grad(3);
-    g.dsxy = grad(4);
+    if constexpr (F == 5) {
+      g.dsxx = grad(2);
+      g.dsyy = grad(3);
+      g.dsxy = grad(4);
+    }
   };
   accumulate_pairs<K>(no, pairs.size(), thread_acc_, pair_fn, store_fn);
   b.refresh_gradients(s, grad_);

@@ -36,10 +36,10 @@ void InteractionDriver::compute(const ParticleStore& s, const PairList& pairs,
   }
   const bool gradient_deviator = s.has_deviator && opt_.deviator_rate == DeviatorRate::gradient;
   if (opt_.reconstruction == Reconstruction::first_order) {
-    if (gradient_deviator) compute_gradients(s, pairs, b);
+    if (gradient_deviator) compute_gradients(s, pairs, b, /*with_stress=*/false);
     pair_pass<FirstOrder>(s, pairs, out);
   } else {
-    compute_gradients(s, pairs, b);
+    compute_gradients(s, pairs, b, /*with_stress=*/true);
     if (opt_.limiter == Limiter::minmod)
       pair_pass<MusclMinmod>(s, pairs, out);
     else

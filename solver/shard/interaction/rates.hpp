@@ -85,7 +85,11 @@ class InteractionDriver {
   /// L_i^c = [Σ_j V_j ∇_i W ⊗ x_ij]⁻¹, over neighbours of the same body. Where the
   /// correction matrix is near singular (a particle with too few neighbours) the gradient
   /// is zero, i.e. that particle falls back to first order.
-  void compute_gradients(const ParticleStore& s, const PairList& pairs, const Boundaries& b);
+  /// with_stress = false: velocity gradients only (the stress gradients are left zero).
+  void compute_gradients(const ParticleStore& s, const PairList& pairs, const Boundaries& b,
+                         bool with_stress);
+  template <int F>
+  void gradient_pass(const ParticleStore& s, const PairList& pairs, const Boundaries& b);
 
  private:
   template <class Recon>
