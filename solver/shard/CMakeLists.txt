@@ -7,6 +7,7 @@ add_library(shard_numerics OBJECT
   boundaries/ghosts.cpp
   interaction/gradients.cpp
   interaction/rates.cpp
+  interaction/contact_gap.cpp
   integration/time_step.cpp
   simulation/scene_builder.cpp
   simulation/simulation.cpp

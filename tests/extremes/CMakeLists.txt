@@ -43,21 +43,21 @@ shard_extreme(impact.b4c_10 ${XC}/impact_b4c.toml --set "body.flyer.velocity=[\"
 shard_extreme(impact.glass_10 ${XC}/impact_glass.toml --set "body.flyer.velocity=[\"10 m/s\",\"0 m/s\"]"
               --max-damage 0 --max-speed 10.1)
 shard_extreme(impact.b4c_1000 ${XC}/impact_b4c.toml --set "body.flyer.velocity=[\"1 km/s\",\"0 m/s\"]")
-# Interpenetration is asserted as "no particle with a full neighbourhood (≥ 6 within 1.5 Δ)
-# has more foreign than own neighbours" (invariants.py). The closest approach of two particles
-# of different bodies is only reported: from 1 km/s (glass) and 2 km/s (B4C) the two interface
-# particles at the free corner of the impact face jet out together and close to 0.48 Δ (glass,
-# 1 km/s), 0.11 Δ (B4C, 8 km/s), 0.10 Δ (glass, 8 km/s) and 0.41 Δ (2 µm glass), closer than
-# touching cells, without entering the other body (README "Reliability"). Glass at 8 km/s
-# does mix (foreign fraction 0.75 for a particle with 8 neighbours, in the corner jet): that
-# assertion is kept, DISABLED, not loosened (extremes.impact.glass_8000.interpenetration);
-# the run still asserts every other invariant.
+# Interpenetration is asserted as "no particle lies inside the convex hull of the other
+# bodies' particles within 1.5 Δ of it" (invariants.py). With the acoustic Riemann contact
+# alone, glass bodies interpenetrate from 4 km/s: the first particles close by about
+# (relative speed / c) Δ before the contact stops them. numerics.contact_gap (default 0.5,
+# interaction/contact_gap.hpp) makes pairs of different bodies closer than half their
+# cells' touching distance collide inelastically; the control run without it must fail the
+# measure (--expect-interpenetration), so the check is shown to detect what it guards.
+# The closest approach is reported, not asserted.
 shard_extreme(impact.glass_1000 ${XC}/impact_glass.toml --set "body.flyer.velocity=[\"1 km/s\",\"0 m/s\"]")
+shard_extreme(impact.glass_4000 ${XC}/impact_glass.toml --set "body.flyer.velocity=[\"4 km/s\",\"0 m/s\"]")
 shard_extreme(impact.b4c_8000 ${XC}/impact_b4c.toml --set "body.flyer.velocity=[\"8 km/s\",\"0 m/s\"]")
 set(v8 "body.flyer.velocity=[\"8 km/s\",\"0 m/s\"]")
-shard_extreme(impact.glass_8000 ${XC}/impact_glass.toml --set ${v8} --no-interpenetration-check)
-shard_extreme(impact.glass_8000.interpenetration ${XC}/impact_glass.toml --set ${v8})
-set_tests_properties(extremes.impact.glass_8000.interpenetration PROPERTIES DISABLED TRUE)
+shard_extreme(impact.glass_8000 ${XC}/impact_glass.toml --set ${v8})
+shard_extreme(impact.glass_8000.no_contact_gap ${XC}/impact_glass.toml --set ${v8}
+              --set "numerics.contact_gap=0" --expect-interpenetration)
 
 # Courant number. CFL 0.05 (B4C, 10 m/s, 1 us, ~1900 steps) passes the bounds above.
 # Far above the measured limit (stable at 0.95, broken at 1.0: run_sweep.py, README "Reliability"):

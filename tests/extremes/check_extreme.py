@@ -62,8 +62,9 @@ def main():
                     help="|dE|/E0 bound instead of the round-off bound (axisymmetric runs)")
     ap.add_argument("--refine-energy", action="store_true",
                     help="also run at half the spacing: the energy error must at least halve")
-    ap.add_argument("--no-interpenetration-check", action="store_true",
-                    help="report the interpenetration measure, do not assert it (8 km/s, CMakeLists)")
+    ap.add_argument("--expect-interpenetration", action="store_true",
+                    help="the bodies must interpenetrate (the control run with numerics.contact_gap"
+                         " = 0: shows the measure detects what the constraint prevents)")
     ap.add_argument("--min-steps", type=int, default=0)
     ap.add_argument("--expect-field", help="with --expect-failure: the failure's field name")
     a = ap.parse_args()
@@ -96,7 +97,10 @@ def main():
     problems += invariants.check(m, max_speed=a.max_speed, max_damage=a.max_damage,
                                  failed_material=a.failed_material, max_tension=a.max_tension,
                                  energy_tol=a.energy_tol, health_only=a.expect_failure,
-                                 gap=not a.no_interpenetration_check)
+                                 gap=not a.expect_interpenetration)
+    if a.expect_interpenetration and m["min_opening_deg"] >= invariants.OPENING_LIMIT_DEG:
+        problems.append("expected interpenetration, but no particle is inside another body"
+                        " (smallest opening %.0f deg)" % m["min_opening_deg"])
     if a.refine_energy:
         # First order or better: the truncation error of the energy at least halves with Δ.
         half = argparse.Namespace(**vars(a))
@@ -109,8 +113,7 @@ def main():
             m2 = invariants.measure(half.run_dir)
             problems += ["half-spacing run: " + p for p in invariants.check(
                 m2, max_speed=a.max_speed, max_damage=a.max_damage, failed_material=a.failed_material,
-                max_tension=a.max_tension, energy_tol=a.energy_tol,
-                gap=not a.no_interpenetration_check)]
+                max_tension=a.max_tension, energy_tol=a.energy_tol)]
             m["energy_error_half_spacing"] = m2["energy_error"]
             if not m2["energy_error"] <= 0.5 * m["energy_error"]:
                 problems.append("energy error does not converge: %.3g at Δ, %.3g at Δ/2"

@@ -19,15 +19,18 @@ Bounds and where they come from:
   so there Σ m (e + v²/2) is conserved only to the truncation error, and a test states its
   own bound (energy_tol) or asserts that the error shrinks under refinement.
 * no interpenetration: a body's particle must not end up inside another body. "Inside" is
-  measured by the colour of its neighbourhood: among the particles within 1.5 Δ of it
-  (itself included; the first ring of the lattice and its diagonals, 9 particles in the bulk,
-  6 on a flat free surface, 4 at a corner), the fraction that belongs to other bodies. On a
-  flat interface that fraction is 3/9, for a particle pushed into the other body's bulk it
-  approaches 1; we require ≤ MIXING_LIMIT = 1/2 in every frame for every particle with at
-  least MIXING_MIN_NEIGHBOURS = 6 neighbours — a particle may touch another body but not sit
-  in it. Particles with fewer neighbours are not inside anything (ejecta, spall fragments);
-  the largest foreign fraction among them is reported as max_foreign_fraction_sparse (at
-  8 km/s the corner jet mixes particles of both bodies there).
+  the geometric definition, applied to a particle's neighbourhood: the particle lies inside
+  the convex hull of the other bodies' particles within 1.5 Δ of it (the first ring of the
+  lattice and its diagonals), i.e. the directions from it to those particles leave no opening
+  of 180° or more. A particle on an interface has all foreign neighbours on one side (an
+  opening of 270° on a flat interface, more than 180° on any interface smooth on the scale
+  of Δ); one that has passed into the other body has them all round (min_opening_deg < 180).
+  Asserted: min_opening_deg >= 180 in every frame. This replaces the earlier colour measure
+  (foreign fraction of the neighbourhood <= 1/2), which is still reported as
+  max_foreign_fraction (particles with >= 6 neighbours) and max_foreign_fraction_sparse (the
+  others): on a curved interface, where the other body wraps round a particle at a strongly
+  compressed impact face, 5 of its 9 neighbours can be foreign with all of them on one side
+  (glass on glass at 8 km/s, README "Reliability"), which is contact, not penetration.
   Reported, not asserted: the closest approach of two particles of different bodies relative
   to the cells they represent. Uniaxial compression to ρ shrinks a cell's width along the load
   from Δ to w = Δ ρ0/ρ (axisymmetric additionally × y0/y), capped at Δ; touching cells of
@@ -47,9 +50,9 @@ import run_reader
 EPS = np.finfo(float).eps
 ENERGY_ULPS_PER_STEP = 30.0
 GAP_FRACTION = 0.5      # reported: d_ij ≥ GAP_FRACTION (w_i + w_j)/2 is "cells do not overlap"
-MIXING_LIMIT = 0.5      # asserted: foreign fraction of a particle's 1.5 Δ neighbourhood
-MIXING_RADIUS = 1.5     # × Δ
-MIXING_MIN_NEIGHBOURS = 6  # a neighbourhood at least as full as a flat free surface's
+MIXING_RADIUS = 1.5     # × Δ: the neighbourhood both interpenetration measures look at
+MIXING_MIN_NEIGHBOURS = 6  # reported foreign fraction: "full" neighbourhood (flat free surface)
+OPENING_LIMIT_DEG = 180.0  # asserted: a particle is inside another body below this opening
 
 
 def _frame_health(frame):
@@ -106,6 +109,30 @@ def _max_foreign_fraction(frame, spacing):
     return dense, sparse
 
 
+def _min_opening(frame, spacing):
+    """min over particles of the largest angular gap (degrees) between the directions to its
+    neighbours within MIXING_RADIUS Δ that belong to other bodies (360 with none, >= 180 with
+    fewer than three), and how many particles have an opening below OPENING_LIMIT_DEG."""
+    xy = frame["points"][:, :2]
+    body = frame["body"]
+    if len(np.unique(body)) < 2:
+        return 360.0, 0
+    r2 = (MIXING_RADIUS * spacing) ** 2
+    best, enclosed = 360.0, 0
+    idx = np.arange(len(xy))
+    for chunk in np.array_split(idx, max(1, len(idx) // 512)):
+        d = xy[None, :, :] - xy[chunk, None, :]
+        foreign = (np.sum(d ** 2, axis=2) <= r2) & (body[chunk, None] != body[None, :])
+        for row in np.nonzero(foreign.any(axis=1))[0]:
+            v = d[row, foreign[row]]
+            a = np.sort(np.arctan2(v[:, 1], v[:, 0]))
+            gaps = np.diff(np.concatenate([a, [a[0] + 2.0 * math.pi]]))
+            opening = math.degrees(float(gaps.max()))
+            best = min(best, opening)
+            enclosed += opening < OPENING_LIMIT_DEG
+    return best, enclosed
+
+
 def _max_principal(frame):
     """Largest principal Cauchy stress (tension positive) and max |σ| over the frame."""
     s = frame["stress"]  # XX YY ZZ XY YZ XZ
@@ -127,6 +154,7 @@ def measure(run_dir):
          "axisymmetric": axisymmetric, "finite": True, "min_density": math.inf,
          "min_D": math.inf, "max_D": 0.0, "min_gap": math.inf, "min_gap_ratio": math.inf,
          "max_foreign_fraction": 0.0, "max_foreign_fraction_sparse": 0.0,
+         "min_opening_deg": 360.0, "enclosed_particle_frames": 0,
          "min_y_over_h": math.inf, "max_speed": 0.0, "max_tension": -math.inf,
          "max_tension_rel": -math.inf, "min_D_after_t0": math.inf,
          "min_pressure_after_t0": math.inf}
@@ -153,6 +181,9 @@ def measure(run_dir):
         dense, sparse = _max_foreign_fraction(f, spacing)
         m["max_foreign_fraction"] = max(m["max_foreign_fraction"], dense)
         m["max_foreign_fraction_sparse"] = max(m["max_foreign_fraction_sparse"], sparse)
+        opening, enclosed = _min_opening(f, spacing)
+        m["min_opening_deg"] = min(m["min_opening_deg"], opening)
+        m["enclosed_particle_frames"] += enclosed
         if axisymmetric:
             m["min_y_over_h"] = min(m["min_y_over_h"], float(f["points"][:, 1].min()) / h)
         m["max_speed"] = max(m["max_speed"], float(np.linalg.norm(f["velocity"], axis=1).max()))
@@ -195,11 +226,11 @@ def check(m, *, max_speed=None, max_damage=None, failed_material=False, max_tens
     elif not m["energy_bound_ratio"] <= 1:
         bad.append("energy error %.3g exceeds %g eps per step (%.3g x the bound)"
                    % (m["energy_error"], ENERGY_ULPS_PER_STEP, m["energy_bound_ratio"]))
-    if gap and not m["max_foreign_fraction"] <= MIXING_LIMIT:
-        bad.append("bodies interpenetrate: a particle with >= %d neighbours has %.3g of its"
-                   " 1.5-spacing neighbourhood in other bodies (> %g; closest approach d = %.3g"
-                   " spacing)" % (MIXING_MIN_NEIGHBOURS, m["max_foreign_fraction"], MIXING_LIMIT,
-                                  m["min_gap"]))
+    if gap and not m["min_opening_deg"] >= OPENING_LIMIT_DEG:
+        bad.append("bodies interpenetrate: %d particle-frames lie inside another body's"
+                   " particles (smallest opening %.0f deg < %.0f; closest approach d = %.3g"
+                   " spacing)" % (m["enclosed_particle_frames"], m["min_opening_deg"],
+                                  OPENING_LIMIT_DEG, m["min_gap"]))
     if m["axisymmetric"] and not m["min_y_over_h"] >= 0.1 * (1 - 1e-9):
         bad.append("particle at y = %.3g h < 0.1 h" % m["min_y_over_h"])
     if max_speed is not None and not m["max_speed"] <= max_speed:

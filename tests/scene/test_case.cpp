@@ -101,6 +101,7 @@ TEST(CaseParse, Defaults) {
   EXPECT_EQ(c.numerics.limiter, Limiter::minmod);
   EXPECT_EQ(c.numerics.jh2_update, Jh2Update::explicit_lagged);
   EXPECT_EQ(c.numerics.artificial_stress, 0.0);
+  EXPECT_EQ(c.numerics.contact_gap, 0.5);  // README "Method choices"
   EXPECT_EQ(c.output.directory, "runs/minimal");  // runs/<case file stem>
   EXPECT_EQ(c.output.interval, 0.0);
   EXPECT_EQ(c.output.checkpoint_interval, 0.0);
@@ -228,6 +229,8 @@ TEST(CaseErrors, NonPositiveSizesAndRanges) {
   expect_input_error([] { parse(kValid + "[numerics]\ncfl = 0\n"); }, {"numerics.cfl = 0"});
   expect_input_error([] { parse(kValid + "[numerics]\nh_over_spacing = -1.3\n"); }, {"numerics.h_over_spacing = -1.3"});
   expect_input_error([] { parse(kValid + "[numerics]\nartificial_stress = -0.1\n"); }, {"numerics.artificial_stress"});
+  expect_input_error([] { parse(kValid + "[numerics]\ncontact_gap = 1.0\n"); }, {"numerics.contact_gap = 1", "[0, 1)"});
+  expect_input_error([] { parse(kValid + "[numerics]\ncontact_gap = -0.5\n"); }, {"numerics.contact_gap = -0.5"});
   expect_input_error([] { parse(kValid + "[output]\ninterval = \"-1 us\"\n"); }, {"output.interval = \"-1 us\"", ">= 0"});
   expect_input_error([] { parse(kValid + "[output]\nfields = [\"D\", \"colour\"]\n"); },
                      {"output.fields", "unknown field \"colour\""});
@@ -346,7 +349,7 @@ TEST(CaseAsRun, EveryDefaultIsWritten) {
   const std::string cfl = "cfl = " + toml_number(n.cfl);
   for (const std::string& line : std::vector<std::string>{std::string("title = \"\""), std::string("geometry = \"planar\""),
                            std::string("kernel = \"wendland_c2\""), hos, cfl, "reconstruction = \"muscl\"",
-                           "limiter = \"minmod\"", "jh2_update = \"explicit\"", "artificial_stress = 0.0",
+                           "limiter = \"minmod\"", "jh2_update = \"explicit\"", "artificial_stress = 0.0", "contact_gap = 0.5",
                            "directory = \"runs/minimal\"", "checkpoint_interval = 0.0",
                            "fields = [\"D\", \"velocity\", \"pressure\", \"density\", \"stress\", "
                            "\"plastic_strain\", \"material\", \"body\"]",

@@ -212,6 +212,7 @@ RunResult run_to_end_impl(Sim& sim, const RunOptions& opt) {
     sum.final_time = sim.time();
     sum.final_ = sim.sums();
     sum.frames = out ? out->frames() : 0;
+    if constexpr (requires { sim.contact_impulses(); }) sum.contact_impulses = sim.contact_impulses();
     sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   auto io_failure = [&](const std::string& what) {

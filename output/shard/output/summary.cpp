@@ -86,6 +86,7 @@ std::string summary_json(const RunSummary& r) {
   s += "  \"wall_seconds\": " + num(r.wall_seconds) + ",\n";
   s += "  \"particle_steps_per_second\": " + num(pps) + ",\n";
   s += "  \"frames\": " + std::to_string(r.frames) + ",\n";
+  s += "  \"contact_impulses\": " + std::to_string(r.contact_impulses) + ",\n";
   s += "  \"conservation_errors\": {\n";
   s += "    \"mass\": " + num(ce.mass) + ",\n";
   s += "    \"momentum\": " + num(ce.momentum) + ",\n";

@@ -56,6 +56,7 @@ struct RunSummary {
   double final_time = 0, end_time = 0;
   double wall_seconds = 0;
   std::size_t frames = 0;
+  std::size_t contact_impulses = 0;  // Simulation::contact_impulses (since start or restart)
   GlobalSums initial, final_;
   std::optional<FailureInfo> failure;
 };

@@ -43,6 +43,11 @@ struct NumericsOptions {
   // jump terms, which at a plane front give oblique pairs a lateral strain rate that is not
   // there (1D strain: S_yy ≠ S_zz), so the corrected gradient is the default.
   DeviatorRate deviator_rate = DeviatorRate::gradient;
+  // Inter-body non-penetration (interaction/contact_gap.hpp) [choice]: particles of different
+  // bodies closer than this fraction of their cells' touching distance, and approaching,
+  // collide inelastically. 0 = off. Without it glass bodies interpenetrate from ~4 km/s
+  // (tests/extremes, README "Reliability").
+  double contact_gap = 0.5;
 
   bool operator==(const NumericsOptions&) const = default;  // added: round-trip tests
 };

@@ -11,7 +11,7 @@ inline constexpr std::string_view kSceneKeys[] = {"title", "geometry", "spacing"
 inline constexpr std::string_view kNumericsKeys[] = {"kernel",     "h_over_spacing", "cfl",
                                                      "reconstruction", "limiter",
                                                      "jh2_update", "artificial_stress",
-                                                     "deviator_rate"};
+                                                     "deviator_rate", "contact_gap"};
 inline constexpr std::string_view kOutputKeys[] = {"directory", "interval", "fields",
                                                    "checkpoint_interval", "history_interval"};
 inline constexpr std::string_view kBodyKeys[] = {"name", "material", "shape", "x", "y", "velocity"};

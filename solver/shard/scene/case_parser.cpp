@@ -96,6 +96,10 @@ Case build_case(const toml::table& root, const std::string& file, const std::str
     n.deviator_rate = r.opt_choice("deviator_rate", kDeviatorRate).value_or(n.deviator_rate);
     n.artificial_stress = r.opt_quantity("artificial_stress", Dimension::dimensionless).value_or(n.artificial_stress);
     if (!(n.artificial_stress >= 0)) r.fail("artificial_stress", "must be >= 0");
+    n.contact_gap = r.opt_quantity("contact_gap", Dimension::dimensionless).value_or(n.contact_gap);
+    // A fraction of the touching distance of two cells (contact_gap.hpp): 1 would hold
+    // bodies apart at rest spacing, so it must stay below it.
+    if (!(n.contact_gap >= 0 && n.contact_gap < 1)) r.fail("contact_gap", "must be in [0, 1)");
   }
 
   // [output]

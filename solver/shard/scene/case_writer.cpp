@@ -64,6 +64,7 @@ std::string case_to_toml(const Case& c, const std::vector<std::string>& override
   line("jh2_update", q(jh2_update_name(n.jh2_update)));
   line("artificial_stress", num(n.artificial_stress));
   line("deviator_rate", q(deviator_rate_name(n.deviator_rate)));
+  line("contact_gap", num(n.contact_gap));
 
   const OutputOptions& out = c.output;
   o += "\n[output]\n";

@@ -8,6 +8,7 @@
 
 #include "shard/boundaries/ghosts.hpp"
 #include "shard/integration/time_step.hpp"
+#include "shard/interaction/contact_gap.hpp"
 #include "shard/interaction/rates.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/particles/cell_list.hpp"
@@ -27,13 +28,15 @@ struct Simulation::Impl {
   ParticleStore start;  // owned state at tⁿ (the committed state)
   double h;
   Reach reach;  // where particles may be (health check; reach.hpp)
+  ContactGap gap;
 
   Impl(const Case& c, double h_)
       : kernel(c.numerics.kernel, h_),
         boundaries(c.scene.geometry, c.walls),
         driver(interaction_options(c), kernel),
         h(h_),
-        reach(c) {}
+        reach(c),
+        gap{c.numerics.contact_gap, c.scene.spacing, c.scene.geometry == Geometry::axisymmetric} {}
 };
 
 Simulation::Simulation(const Case& c) : case_(c) {
@@ -205,6 +208,9 @@ void Simulation::advance(double max_dt) {
   }
   s.clear_ghosts();
   im.boundaries.reflect_axis(s, 0.1 * im.h);
+  // Inter-body non-penetration on the new state (contact_gap.hpp); the step's pair list
+  // holds every pair within 2h, far beyond the constraint distance.
+  contact_impulses_ += enforce_contact_gap(s, im.pairs, im.gap);
 
   // Health check (exit 3 with a diagnosis, last good state kept): find the first bad
   // particle in parallel, then describe it.

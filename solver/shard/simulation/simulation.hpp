@@ -74,6 +74,9 @@ class Simulation {
   double time() const { return time_; }
   std::int64_t step() const { return step_; }
   double last_dt() const { return last_dt_; }
+  /// Inter-body non-penetration impulses applied by this object's steps (contact_gap.hpp);
+  /// not part of the state, so a restarted run counts from its restart.
+  std::size_t contact_impulses() const { return contact_impulses_; }
   /// The time step the next advance() would take (CFL, method.md §8).
   double next_dt() const;
 
@@ -101,6 +104,7 @@ class Simulation {
   std::int64_t step_ = 0;
   double last_dt_ = 0;
   double dt0_ = 0;
+  std::size_t contact_impulses_ = 0;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,36 @@
+#pragma once
+// Inter-body non-penetration (our choice; README "Method choices"). The acoustic Riemann
+// contact decelerates a head-on pair over its own acoustic time Δ/c, during which it closes
+// by about (relative speed / c) Δ: from an impact speed near the bulk sound speed the first
+// particles of two bodies pass through each other (glass on glass from ~4 km/s). Within a
+// body the jump is spread over several particles and this does not happen.
+//
+// The constraint: after each step, a pair of particles of *different bodies* that is closer
+// than `fraction` × the touching distance of their cells and still approaching collides
+// perfectly inelastically along its line of centres — equal and opposite impulses remove the
+// normal relative velocity, and the kinetic energy lost, ½ μ w² (μ the reduced mass, w the
+// normal approach speed), becomes internal energy of the two (the same specific amount each).
+// Momentum, angular momentum about the pair and total energy are conserved exactly; the
+// tangential (sliding) motion is untouched. Cells: a particle of in-plane area A has width
+// w = min(Δ, A/Δ) along its compression (uniaxial compression keeps the lateral width Δ), and
+// two cells touch at (w_i + w_j)/2.
+#include <cstddef>
+
+#include "shard/particles/cell_list.hpp"
+#include "shard/particles/particle_store.hpp"
+
+namespace shard {
+
+struct ContactGap {
+  double fraction = 0.0;     // of the touching distance; 0 = off
+  double spacing = 0.0;      // Δ, m
+  bool axisymmetric = false; // ring masses: A = m / (2π y ρ)
+};
+
+/// Apply the constraint to the owned particles of `s` over the candidate pairs (any list that
+/// holds every pair closer than the constraint distance; ghosts are skipped). Pairs are taken
+/// in list order, one after the other, so the result does not depend on the thread count.
+/// Returns the number of impulses applied.
+std::size_t enforce_contact_gap(ParticleStore& s, const PairList& pairs, const ContactGap& gap);
+
+}  // namespace shard

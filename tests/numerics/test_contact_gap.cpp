@@ -1,0 +1,167 @@
+// Inter-body non-penetration (interaction/contact_gap.hpp, numerics.contact_gap).
+//
+// 1. The impulse is a perfectly inelastic collision along the line of centres: the answer is
+//    the textbook one (normal relative velocity → 0, tangential unchanged, momentum kept,
+//    ½ μ w² moved from kinetic to internal energy), checked to round-off.
+// 2. It acts only where it should: pairs of the same body, separating pairs, and pairs
+//    beyond the distance (which shrinks with the cells' compression) are left alone.
+// 3. Scene: two identical blocks meeting head-on at twice their bulk sound speed. In the
+//    centre-of-mass frame mirror symmetry makes x = 0 the interface for all time (exact), so
+//    no particle of the left block may ever reach x > 0. With the Riemann contact alone the
+//    first columns pass through each other (the control run, which must fail the same
+//    check); with the constraint they do not, and Σ m (e + v²/2) stays at round-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenes.hpp"
+#include "shard/interaction/contact_gap.hpp"
+#include "shard/simulation/simulation.hpp"
+
+namespace shard {
+namespace {
+
+using namespace shard::testing;
+
+constexpr double kDx = 1e-4;
+constexpr double kRho0 = 2500.0;
+
+/// Two owned particles, planar, of bodies b0 and b1, at rest density unless told.
+ParticleStore two_particles(int b0, int b1, double r, double rho = kRho0) {
+  ParticleStore s;
+  s.resize_owned(2);
+  const double m[2] = {kRho0 * kDx * kDx, 1.5 * kRho0 * kDx * kDx};  // unequal masses
+  for (std::size_t k = 0; k < 2; ++k) {
+    s.mass[k] = m[k];
+    s.rho[k] = rho;
+    s.e[k] = 1e3 * static_cast<double>(k + 1);
+    s.id[k] = static_cast<std::int32_t>(k);
+  }
+  s.body[0] = b0;
+  s.body[1] = b1;
+  // Line of centres at 30° to x; j approaches i along it and also slides across it.
+  const double c = std::cos(M_PI / 6), sn = std::sin(M_PI / 6);
+  s.x[0] = 0, s.y[0] = 0;
+  s.x[1] = r * c, s.y[1] = r * sn;
+  s.vx[0] = 100, s.vy[0] = 20;
+  s.vx[1] = -900 * c + 300 * sn, s.vy[1] = -900 * sn - 300 * c;  // −900 n − 300 t
+  return s;
+}
+
+PairList the_pair() {
+  PairList p;
+  p.i = {0};
+  p.j = {1};
+  return p;
+}
+
+double energy(const ParticleStore& s) {
+  double E = 0;
+  for (std::size_t k = 0; k < s.n_owned; ++k)
+    E += s.mass[k] * (s.e[k] + 0.5 * (s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]));
+  return E;
+}
+
+const ContactGap kGap{0.5, kDx, false};
+
+TEST(ContactGap, InelasticCollisionAlongTheLineOfCentres) {
+  ParticleStore s = two_particles(0, 1, 0.3 * kDx);  // limit 0.5 Δ at rest density
+  const ParticleStore before = s;
+  ASSERT_EQ(enforce_contact_gap(s, the_pair(), kGap), 1u);
+  const double c = std::cos(M_PI / 6), sn = std::sin(M_PI / 6);
+  auto normal = [&](const ParticleStore& p) {
+    return (p.vx[1] - p.vx[0]) * c + (p.vy[1] - p.vy[0]) * sn;
+  };
+  auto tangential = [&](const ParticleStore& p) {
+    return -(p.vx[1] - p.vx[0]) * sn + (p.vy[1] - p.vy[0]) * c;
+  };
+  const double w = normal(before);
+  ASSERT_LT(w, 0.0);
+  // Tolerances: a few ulps of the ~1e3 m/s velocities and of the energies.
+  EXPECT_NEAR(normal(s), 0.0, 1e-12 * std::fabs(w));
+  EXPECT_NEAR(tangential(s), tangential(before), 1e-12 * std::fabs(w));
+  for (auto comp : {&ParticleStore::vx, &ParticleStore::vy}) {
+    const double p0 = before.mass[0] * (before.*comp)[0] + before.mass[1] * (before.*comp)[1];
+    const double p1 = s.mass[0] * (s.*comp)[0] + s.mass[1] * (s.*comp)[1];
+    EXPECT_NEAR(p1, p0, 1e-14 * before.mass[1] * std::fabs(w));
+  }
+  const double mu = s.mass[0] * s.mass[1] / (s.mass[0] + s.mass[1]);
+  const double heat = s.mass[0] * (s.e[0] - before.e[0]) + s.mass[1] * (s.e[1] - before.e[1]);
+  EXPECT_NEAR(heat, 0.5 * mu * w * w, 1e-12 * 0.5 * mu * w * w);
+  EXPECT_NEAR(energy(s), energy(before), 1e-14 * energy(before));
+  // The same specific heating for both (contact_gap.hpp).
+  EXPECT_DOUBLE_EQ(s.e[0] - before.e[0], s.e[1] - before.e[1]);
+}
+
+TEST(ContactGap, LeavesOtherPairsAlone) {
+  auto untouched = [](ParticleStore s, const ContactGap& g) {
+    const ParticleStore before = s;
+    const std::size_t n = enforce_contact_gap(s, the_pair(), g);
+    return n == 0 && s.vx == before.vx && s.vy == before.vy && s.e == before.e;
+  };
+  EXPECT_TRUE(untouched(two_particles(0, 0, 0.3 * kDx), kGap));  // same body: the Riemann contact's
+  EXPECT_TRUE(untouched(two_particles(0, 1, 0.6 * kDx), kGap));  // beyond 0.5 Δ
+  // Compressed to 2 ρ0: the cells (areas Δ²/2 and 0.75 Δ²) are 0.5 Δ and 0.75 Δ wide along
+  // the load, touching at 0.625 Δ, so the limit is 0.3125 Δ.
+  EXPECT_TRUE(untouched(two_particles(0, 1, 0.33 * kDx, 2 * kRho0), kGap));
+  EXPECT_FALSE(untouched(two_particles(0, 1, 0.29 * kDx, 2 * kRho0), kGap));
+  ParticleStore sep = two_particles(0, 1, 0.3 * kDx);  // separating: nothing to stop
+  sep.vx[1] = -sep.vx[1] + 2 * sep.vx[0];
+  sep.vy[1] = -sep.vy[1] + 2 * sep.vy[0];
+  EXPECT_TRUE(untouched(sep, kGap));
+  EXPECT_TRUE(untouched(two_particles(0, 1, 0.3 * kDx), ContactGap{0.0, kDx, false}));  // off
+  // Axisymmetric: ring mass 2π y ρ A, so the same cell at y = 1 mm is Δ wide at ρ0.
+  ParticleStore ring = two_particles(0, 1, 0.45 * kDx);
+  for (std::size_t k = 0; k < 2; ++k) {
+    ring.y[k] += 1e-3;
+    ring.mass[k] *= 2 * M_PI * ring.y[k];
+  }
+  EXPECT_FALSE(untouched(ring, ContactGap{0.5, kDx, true}));
+}
+
+/// Left and right blocks of a hydrodynamic linear solid (c = √(K/ρ0) = 4 km/s), meeting at
+/// ±v. Returns the largest x reached by a left-block particle over the run, in Δ, and the
+/// relative energy error.
+struct HeadOn {
+  double max_left_x = -1e300, energy_error = 0;
+  std::size_t impulses = 0;
+};
+
+HeadOn head_on(double gap) {
+  const double v = 4000.0, L = 12 * kDx, W = 8 * kDx;
+  const double end = 2.0 * L / 4000.0;
+  Case c = base_case(Geometry::planar, kDx, end, {hydro_material()});
+  c.numerics.contact_gap = gap;
+  c.bodies.push_back(rectangle("left", "hydro", -L, 0, 0, W, Vec2(v, 0)));
+  c.bodies.push_back(rectangle("right", "hydro", 0, L, 0, W, Vec2(-v, 0)));
+  Simulation sim(c);
+  HeadOn r;
+  const double e0 = energy(sim.particles());
+  const BodyInfo left = sim.bodies()[0];
+  while (sim.time() < end * (1 - 1e-12)) {
+    sim.advance(end - sim.time());
+    const ParticleStore& s = sim.particles();
+    for (std::size_t k = left.first; k < left.first + left.count; ++k)
+      r.max_left_x = std::fmax(r.max_left_x, s.x[k] / kDx);
+    r.energy_error = std::fmax(r.energy_error, std::fabs(energy(s) - e0) / e0);
+  }
+  r.impulses = sim.contact_impulses();
+  std::printf("contact_gap %.2f: max x of the left block %.3f dx, energy error %.2e, %zu impulses\n",
+              gap, r.max_left_x, r.energy_error, r.impulses);
+  return r;
+}
+
+TEST(ContactGap, HeadOnImpactAtTwiceTheSoundSpeedStaysOnItsSide) {
+  const HeadOn with = head_on(0.5);
+  EXPECT_GT(with.impulses, 0u);
+  EXPECT_LT(with.max_left_x, 0.0);  // exact: the symmetry plane x = 0 is the interface
+  // Round-off: the README's energy-exact stepping, ~30 ε per step over a few hundred steps.
+  EXPECT_LT(with.energy_error, 1e-12);
+  // Control: the Riemann contact alone lets the first columns cross, so the check can fail.
+  const HeadOn without = head_on(0.0);
+  EXPECT_EQ(without.impulses, 0u);
+  EXPECT_GT(without.max_left_x, 0.0);
+}
+
+}  // namespace
+}  // namespace shard
