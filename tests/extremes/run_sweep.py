@@ -3,7 +3,9 @@
 
 The full extremes sweep (issue 6), by hand, not in CI; one thread per run:
   * velocity: 10, 100, 500, 1000, 2000, 4000, 8000 m/s, B4C on B4C and glass on glass
-    (cases/impact_*.toml, Δ = 0.1 mm, 300 particles);
+    (cases/impact_*.toml, Δ = 0.1 mm, 300 particles), each also with numerics.contact_gap = 0
+    (part "velocity_no_gap": the Riemann contact alone) to show where the inter-body
+    constraint acts;
   * CFL: 0.05 … 5 on the 10 m/s impact of both materials over 10 us (the CI record is
     shorter), through shard_cfl_beyond (the parser caps numerics.cfl at 1). A run "breaks"
     when it exits 3 or a particle outruns the impact speed by more than 1 % (in an elastic
@@ -32,7 +34,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 VELOCITIES = [10, 100, 500, 1000, 2000, 4000, 8000]
 CFLS = [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.5, 2.0, 3.0, 5.0]
 COLUMNS = ["part", "material", "velocity", "cfl", "exit", "status", "steps", "particles", "max_D",
-           "energy_error", "min_gap", "min_gap_ratio", "max_foreign_fraction", "max_foreign_fraction_sparse", "max_speed", "min_density", "l2_vs_cfl_0.05",
+           "energy_error", "min_gap", "min_gap_ratio", "max_foreign_fraction", "max_foreign_fraction_sparse", "min_opening_deg",
+           "contact_impulses", "max_speed", "min_density", "l2_vs_cfl_0.05",
            "broken", "violations", "failure"]
 
 
@@ -56,6 +59,8 @@ def row(part, material, velocity, cfl, rc, err, run_dir, **bounds):
             "max_D": m["max_D"], "energy_error": m["energy_error"], "min_gap": m["min_gap"],
             "min_gap_ratio": m["min_gap_ratio"], "max_foreign_fraction": m["max_foreign_fraction"],
             "max_foreign_fraction_sparse": m["max_foreign_fraction_sparse"],
+            "min_opening_deg": m["min_opening_deg"],
+            "contact_impulses": s.get("contact_impulses", ""),
             "max_speed": m["max_speed"],
             "min_density": m["min_density"], "l2_vs_cfl_0.05": "", "broken": "",
             "violations": "; ".join(bad),
@@ -73,13 +78,14 @@ def main():
     rows = []
     mats = {"b4c": "impact_b4c.toml", "glass": "impact_glass.toml"}
 
-    for mat, case in mats.items():
-        for v in VELOCITIES:
-            d = os.path.join(a.work, "velocity_%s_%d" % (mat, v))
-            rc, err = run([a.shard, "run", os.path.join(HERE, "cases", case), "--out", d, "--threads", "1",
-                           "--quiet", "--set", 'body.flyer.velocity=["%d m/s","0 m/s"]' % v])
-            rows.append(row("velocity", mat, v, 0.3, rc, err, d))
-            print("velocity", mat, v, rc, file=sys.stderr)
+    for part, extra in (("velocity", []), ("velocity_no_gap", ["--set", "numerics.contact_gap=0"])):
+        for mat, case in mats.items():
+            for v in VELOCITIES:
+                d = os.path.join(a.work, "%s_%s_%d" % (part, mat, v))
+                rc, err = run([a.shard, "run", os.path.join(HERE, "cases", case), "--out", d, "--threads",
+                               "1", "--quiet", "--set", 'body.flyer.velocity=["%d m/s","0 m/s"]' % v] + extra)
+                rows.append(row(part, mat, v, 0.3, rc, err, d))
+                print(part, mat, v, rc, file=sys.stderr)
 
     for mat, case in mats.items():
         ref = None
@@ -120,14 +126,18 @@ def main():
             if r["part"] == part:
                 print("| " + " | ".join(cells(r)) + " |")
 
-    table("Impact speed (Δ = 0.1 mm, CFL 0.3)",
-          ["material", "v (m/s)", "status", "steps", "max D", "energy error",
-           "min inter-body distance / Δ", "max foreign fraction (full / sparse)", "violations"],
-          "velocity",
-          lambda r: [r["material"], str(r["velocity"]), r["status"], str(r["steps"]), g(r["max_D"]),
-                     g(r["energy_error"]), g(r["min_gap"]),
-                     g(r["max_foreign_fraction"]) + " / " + g(r["max_foreign_fraction_sparse"]),
-                     r["violations"] or "none"])
+    for part, title in (("velocity", "Impact speed (Δ = 0.1 mm, CFL 0.3, contact_gap 0.5)"),
+                        ("velocity_no_gap", "Impact speed, Riemann contact alone (contact_gap 0)")):
+        table(title,
+              ["material", "v (m/s)", "status", "steps", "max D", "energy error",
+               "min inter-body distance / Δ", "smallest opening (deg)",
+               "max foreign fraction (full / sparse)", "impulses", "violations"],
+              part,
+              lambda r: [r["material"], str(r["velocity"]), r["status"], str(r["steps"]),
+                         g(r["max_D"]), g(r["energy_error"]), g(r["min_gap"]),
+                         "%.0f" % r["min_opening_deg"],
+                         g(r["max_foreign_fraction"]) + " / " + g(r["max_foreign_fraction_sparse"]),
+                         str(r["contact_impulses"]), r["violations"] or "none"])
     table("CFL (10 m/s impact, 10 us)",
           ["material", "CFL", "exit", "steps", "max D", "max speed (m/s)", "L2 vs CFL 0.05",
            "energy error", "broken"],

@@ -119,7 +119,7 @@ TEST(CaseParse, Defaults) {
 TEST(CaseParse, AxisymmetricAndOptions) {
   const Case c = parse_file("rod.toml");
   EXPECT_EQ(c.scene.geometry, Geometry::axisymmetric);
-  EXPECT_EQ(c.scene.spacing, 2e-5);
+  EXPECT_EQ(c.scene.spacing, 2.5e-5);
   EXPECT_EQ(c.numerics.reconstruction, Reconstruction::first_order);
   EXPECT_EQ(c.numerics.limiter, Limiter::van_leer);
   EXPECT_EQ(c.numerics.kernel, KernelKind::cubic_spline);
@@ -330,13 +330,13 @@ TEST(CaseAsRun, RoundTripIsIdentical) {
 }
 
 TEST(CaseAsRun, RoundTripWithOverrides) {
-  const std::vector<std::string> sets = {"scene.spacing=\"20 um\"", "numerics.reconstruction=first_order",
+  const std::vector<std::string> sets = {"scene.spacing=\"5 um\"", "numerics.reconstruction=first_order",
                                          "material.b4c.HEL=\"18 GPa\"", "wall[0].slip=false"};
   const Case c = parse_file("bc4.toml", sets);
-  EXPECT_NE(c.as_run_toml.find("# --set scene.spacing=\"20 um\""), std::string::npos);
+  EXPECT_NE(c.as_run_toml.find("# --set scene.spacing=\"5 um\""), std::string::npos);
   const Case again = parse_case_text(c.as_run_toml, "case.toml", {}, MaterialLibrary{});
   expect_same(c, again);
-  EXPECT_EQ(again.scene.spacing, 2e-5);
+  EXPECT_EQ(again.scene.spacing, 5e-6);
   EXPECT_EQ(again.numerics.reconstruction, Reconstruction::first_order);
   EXPECT_EQ(again.material("b4c").HEL, 18e9);
   EXPECT_FALSE(again.walls[0].slip);

@@ -19,11 +19,11 @@ Case minimal(const std::vector<std::string>& sets) {
 }
 
 TEST(Overrides, QuotedQuantity) {
-  EXPECT_EQ(bc4({"scene.spacing=\"20 um\""}).scene.spacing, 2e-5);
+  EXPECT_EQ(bc4({"scene.spacing=\"5 um\""}).scene.spacing, 5e-6);
 }
 
 TEST(Overrides, UnquotedQuantityAndBareWords) {
-  EXPECT_EQ(bc4({"scene.spacing=20 um"}).scene.spacing, 2e-5);  // not TOML: taken as a string
+  EXPECT_EQ(bc4({"scene.spacing=5 um"}).scene.spacing, 5e-6);  // not TOML: taken as a string
   EXPECT_EQ(bc4({"numerics.reconstruction=first_order"}).numerics.reconstruction, Reconstruction::first_order);
   EXPECT_EQ(bc4({"numerics.limiter=\"van_leer\""}).numerics.limiter, Limiter::van_leer);
   EXPECT_EQ(bc4({"numerics.jh2_update=iterative"}).numerics.jh2_update, Jh2Update::iterative);

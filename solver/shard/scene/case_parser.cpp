@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "shard/scene/case_keys.hpp"
 #include "shard/scene/case_writer.hpp"
@@ -171,6 +172,15 @@ Case build_case(const toml::table& root, const std::string& file, const std::str
       r.fail("x", "the body is thinner than one spacing (" + len(b.x1 - b.x0) + " < " + len(spacing) + ")");
     if (b.y1 - b.y0 < spacing - tol)
       r.fail("y", "the body is thinner than one spacing (" + len(b.y1 - b.y0) + " < " + len(spacing) + ")");
+    // The lattice fills a body with round(L/Δ) cells from its lower edge (particles/lattice);
+    // unless L is a whole number of cells its upper edge moves by up to Δ/2 — onto a wall
+    // there (coincident mirror ghost: NaN at the first step), or into a neighbour.
+    for (const auto& [key, lo, hi] : {std::tuple{"x", b.x0, b.x1}, std::tuple{"y", b.y0, b.y1}}) {
+      const double cells = (hi - lo) / spacing;
+      if (std::fabs(cells - std::round(cells)) > 1e-6)
+        r.fail(key, "the body is " + len(hi - lo) + " = " + format_quantity(cells, Dimension::dimensionless) +
+                        " spacings of " + len(spacing) + ": it must be a whole number of cells");
+    }
     if (c.scene.geometry == Geometry::axisymmetric && b.y0 < 0)
       r.fail("y", "in an axisymmetric scene y is the radius: y0 must be >= 0");
     b.velocity = r.opt_pair("velocity", Dimension::velocity).value_or(Vec2::Zero());
