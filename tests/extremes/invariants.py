@@ -191,13 +191,18 @@ def measure(run_dir):
             s1, smax = _max_principal(f)
             m["max_tension"] = max(m["max_tension"], s1)
             m["max_tension_rel"] = max(m["max_tension_rel"], s1 / smax if smax > 0 else 0.0)
-    hist = run_reader.read_history(run_dir)
+    m["energy_error"], m["energy_bound_ratio"] = energy_error(run_reader.read_history(run_dir))
+    m["energy_error_final"] = float(summary["conservation_errors"]["energy"])
+    return m
+
+
+def energy_error(hist):
+    """(max |E − E0|/E0 over the history rows, max of that error over its round-off bound
+    ENERGY_ULPS_PER_STEP ε n at each row's step n): the bound holds when the ratio is <= 1."""
     e0 = hist["total"][0]
     rel = np.abs(hist["total"] - e0) / abs(e0)
-    m["energy_error"] = float(rel.max())
-    m["energy_error_final"] = float(summary["conservation_errors"]["energy"])
-    m["energy_bound_ratio"] = float(np.max(rel / (ENERGY_ULPS_PER_STEP * EPS * np.maximum(hist["step"], 1.0))))
-    return m
+    ratio = rel / (ENERGY_ULPS_PER_STEP * EPS * np.maximum(hist["step"], 1.0))
+    return float(rel.max()), float(ratio.max())
 
 
 def check(m, *, max_speed=None, max_damage=None, failed_material=False, max_tension=None,

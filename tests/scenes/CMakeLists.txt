@@ -36,6 +36,11 @@ if(SHARD_SYSTEM_PYTHON)
                    --postprocess ${PROJECT_SOURCE_DIR}/postprocess --case bc4
                    --amplitude-tol 0.05 --arrival-tol 0.02)
   set_tests_properties(scenes.bc4_coarse.precursor PROPERTIES FIXTURES_REQUIRED scenes_bc4_coarse TIMEOUT 60)
+  # Energy to round-off in the same run: its walls (free slip, holding tension) are at rest
+  # and do no work (check_energy_roundoff.py; 3.3e-10, 20x over, before pair_vector.hpp).
+  add_test(NAME scenes.bc4_coarse.energy
+           COMMAND ${SHARD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_energy_roundoff.py ${SHARD_BC4_COARSE})
+  set_tests_properties(scenes.bc4_coarse.energy PROPERTIES FIXTURES_REQUIRED scenes_bc4_coarse TIMEOUT 60)
   add_test(NAME scenes.impedance_match_table
            COMMAND ${SHARD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_impedance_match.py
                    ${PROJECT_SOURCE_DIR}/postprocess)

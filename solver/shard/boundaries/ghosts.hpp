@@ -55,6 +55,10 @@ class Boundaries {
     return transforms_[g - s.n_owned].rule;
   }
   const std::vector<MirrorPlane>& planes() const { return planes_; }
+  /// Ghost g's (store index) transform from its source (pair_vector.hpp).
+  const GhostTransform& transform(const ParticleStore& s, std::size_t g) const {
+    return transforms_[g - s.n_owned];
+  }
 
   /// Axis regularisation (method.md §4): reflect owned particles closer than y_min to the
   /// axis back to y_min + (y_min − y) with outward radial velocity.

@@ -24,6 +24,7 @@ void InteractionDriver::gradient_pass(const ParticleStore& s, const PairList& pa
   grad_.resize(n);
   grad_valid_.resize(no);
   const PackedParticle* P = packed_.data();
+  const GhostFrame* GF = ghost_frames_.data();
   const Kernel kern = kernel_;
   const double support2 = kern.support() * kern.support();
   // Accumulators per particle: M (4: M_ab = Σ V_j (∇W)_a (x_ij)_b), then Σ V_j Δq ∇W for
@@ -38,7 +39,14 @@ void InteractionDriver::gradient_pass(const ParticleStore& s, const PairList& pa
     // Gradients within a body and its symmetry images only: interfaces stay sharp, and a
     // body on a contact wall sees exactly what it would see facing its mirrored twin.
     if (a.body != c.body || c.rule != ContactRule::bonded) return;
-    const double dx = c.x - a.x, dy = c.y - a.y;
+    double dx = c.x - a.x, dy = c.y - a.y;
+    if (j >= no) {  // the same pair vector as the pair pass (pair_vector.hpp)
+      const GhostFrame& g = GF[j - no];
+      const PackedParticle& src = P[static_cast<std::size_t>(g.source)];
+      const Vec2 d = image_pair_vector(g, src.x, src.y, a.x, a.y);
+      dx = d.x();
+      dy = d.y();
+    }
     const double r2 = dx * dx + dy * dy;
     if (r2 >= support2) return;
     const double r = std::sqrt(r2);

@@ -22,6 +22,11 @@ void InteractionDriver::compute(const ParticleStore& s, const PairList& pairs,
                                 const Boundaries& b, Rates& out) {
   pack_particles(s, opt_.geometry,
                  [&](std::size_t g) { return b.contact_rule(s, g); }, packed_);
+  ghost_frames_.resize(s.n_ghost());
+  for (std::size_t q = 0; q < s.n_ghost(); ++q) {
+    const GhostTransform& t = b.transform(s, s.n_owned + q);
+    ghost_frames_[q] = GhostFrame{t.R, t.b, s.ghost_source[q]};
+  }
   out.resize(s.n_owned, opt_.geometry == Geometry::axisymmetric);
   if (opt_.artificial_stress > 0.0) {
     art_.resize(packed_.size());
@@ -53,6 +58,7 @@ template <class Recon>
 void InteractionDriver::pair_pass(const ParticleStore& s, const PairList& pairs, Rates& out) {
   const std::size_t no = s.n_owned;
   const PackedParticle* P = packed_.data();
+  const GhostFrame* GF = ghost_frames_.data();
   const FieldGradients* G = Recon::needs_gradients ? grad_.data() : nullptr;
   const Kernel kern = kernel_;
   const double support2 = kern.support() * kern.support();
@@ -68,7 +74,12 @@ void InteractionDriver::pair_pass(const ParticleStore& s, const PairList& pairs,
     // compiler keeps the pair in registers.
     const PackedParticle a = P[i];
     const PackedParticle c = P[j];
-    const Vec2 d(c.x - a.x, c.y - a.y);
+    Vec2 d(c.x - a.x, c.y - a.y);
+    if (j >= no) {
+      const GhostFrame& g = GF[j - no];
+      const PackedParticle& src = P[static_cast<std::size_t>(g.source)];
+      d = image_pair_vector(g, src.x, src.y, a.x, a.y);
+    }
     const double r2 = d.squaredNorm();
     if (r2 >= support2) return;  // skin pairs of the Verlet list
     const double r = std::sqrt(r2);

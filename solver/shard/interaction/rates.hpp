@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shard/boundaries/ghosts.hpp"
+#include "shard/interaction/pair_vector.hpp"
 #include "shard/interaction/artificial_stress.hpp"
 #include "shard/interaction/packed_particle.hpp"
 #include "shard/interaction/particle_view.hpp"
@@ -101,6 +102,7 @@ class InteractionDriver {
   InteractionOptions opt_;
   Kernel kernel_;
   std::vector<PackedParticle> packed_;
+  std::vector<GhostFrame> ghost_frames_;  // per ghost (pair_vector.hpp)
   std::vector<ArtificialStress> art_;  // per particle, only when ε > 0
   std::vector<FieldGradients> grad_;
   std::vector<unsigned char> grad_valid_;  // owned: the correction matrix was invertible
