@@ -85,20 +85,27 @@ def _min_gap(frame, rho0, y0, spacing, axisymmetric):
     return best_d, best_ratio
 
 
+def _neighbourhoods(frame, spacing):
+    """Per chunk of particles: (d, near, foreign) with d[a, b] = x_b − x_a, near = within
+    MIXING_RADIUS Δ (self included), foreign = near and of another body."""
+    xy = frame["points"][:, :2]
+    body = frame["body"]
+    r2 = (MIXING_RADIUS * spacing) ** 2
+    idx = np.arange(len(xy))
+    for chunk in np.array_split(idx, max(1, len(idx) // 512)):
+        d = xy[None, :, :] - xy[chunk, None, :]
+        near = np.sum(d ** 2, axis=2) <= r2
+        yield d, near, near & (body[chunk, None] != body[None, :])
+
+
 def _max_foreign_fraction(frame, spacing):
     """(max over particles with ≥ MIXING_MIN_NEIGHBOURS neighbours, max over the others) of the
     fraction of their neighbours within MIXING_RADIUS Δ (self included) that belong to
     another body; (0, 0) with a single body."""
-    xy = frame["points"][:, :2]
-    body = frame["body"]
-    if len(np.unique(body)) < 2:
+    if len(np.unique(frame["body"])) < 2:
         return 0.0, 0.0
-    r2 = (MIXING_RADIUS * spacing) ** 2
     dense, sparse = 0.0, 0.0
-    idx = np.arange(len(xy))
-    for chunk in np.array_split(idx, max(1, len(idx) // 512)):
-        near = np.sum((xy[chunk, None, :] - xy[None, :, :]) ** 2, axis=2) <= r2
-        foreign = near & (body[chunk, None] != body[None, :])
+    for _, near, foreign in _neighbourhoods(frame, spacing):
         count = near.sum(axis=1)
         frac = foreign.sum(axis=1) / count
         full = count >= MIXING_MIN_NEIGHBOURS
@@ -113,16 +120,10 @@ def _min_opening(frame, spacing):
     """min over particles of the largest angular gap (degrees) between the directions to its
     neighbours within MIXING_RADIUS Δ that belong to other bodies (360 with none, >= 180 with
     fewer than three), and how many particles have an opening below OPENING_LIMIT_DEG."""
-    xy = frame["points"][:, :2]
-    body = frame["body"]
-    if len(np.unique(body)) < 2:
+    if len(np.unique(frame["body"])) < 2:
         return 360.0, 0
-    r2 = (MIXING_RADIUS * spacing) ** 2
     best, enclosed = 360.0, 0
-    idx = np.arange(len(xy))
-    for chunk in np.array_split(idx, max(1, len(idx) // 512)):
-        d = xy[None, :, :] - xy[chunk, None, :]
-        foreign = (np.sum(d ** 2, axis=2) <= r2) & (body[chunk, None] != body[None, :])
+    for d, _, foreign in _neighbourhoods(frame, spacing):
         for row in np.nonzero(foreign.any(axis=1))[0]:
             v = d[row, foreign[row]]
             a = np.sort(np.arctan2(v[:, 1], v[:, 0]))
