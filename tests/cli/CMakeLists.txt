@@ -88,6 +88,15 @@ add_test(NAME cli.restart_matches_uninterrupted_2_threads
                  ${CMAKE_CURRENT_BINARY_DIR}/restart_chain_2t 2)
 set_tests_properties(cli.restart_matches_uninterrupted_2_threads PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The same chain through the inter-body contact constraint (numerics.contact_gap): glass on
+# glass at 8 km/s, whose first columns meet in the first 20 ns, with 2 threads.
+add_test(NAME cli.restart_matches_uninterrupted_contact_impulses
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:shard>
+                 ${PROJECT_SOURCE_DIR}/tests/extremes/cases/impact_glass.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart_chain_impulses 2 --impulses
+                 --set "body.flyer.velocity=[\"8 km/s\",\"0 m/s\"]" --set "output.interval=5 ns")
+set_tests_properties(cli.restart_matches_uninterrupted_contact_impulses PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 add_test(NAME cli.numerical_failure_exit_3
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_failure.sh $<TARGET_FILE:shard> ${D}/good.toml
