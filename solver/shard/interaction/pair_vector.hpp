@@ -8,7 +8,7 @@
 // integrates a ghost. An ulp is enough to send the two pairs to different sides of a
 // discontinuous branch (a failed pair released at σn* > 0 drops its shear traction too; MUSCL
 // falls back to first order past a closing speed c/3), and the wall then did work: BC4 at
-// 20 µm lost 1e-9 of its energy in one step, and the 10 µm runs lost 2–8e-7.
+// 20 µm lost 1e-9 of its energy in one step, and the 10 µm runs 2e-8 to 8e-7.
 // Computed as b + (R x_s − x_i), the vector has only one rounding for an axis-aligned plane
 // (R has entries 0 and ±1), the sum x_i + x_k along the normal. That sum is symmetric, so
 // the partners mirror exactly.

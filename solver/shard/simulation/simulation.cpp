@@ -210,7 +210,7 @@ void Simulation::advance(double max_dt) {
   im.boundaries.reflect_axis(s, 0.1 * im.h);
   // Inter-body non-penetration on the new state (contact_gap.hpp); the step's pair list
   // holds every pair within 2h, far beyond the constraint distance.
-  contact_impulses_ += enforce_contact_gap(s, im.pairs, im.gap);
+  if (bodies_.size() > 1) contact_impulses_ += enforce_contact_gap(s, im.pairs, im.gap);
 
   // Health check (exit 3 with a diagnosis, last good state kept): find the first bad
   // particle in parallel, then describe it.
