@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <random>
 
 #include "rate_probe.hpp"
@@ -141,7 +142,28 @@ TEST(PairPasses, TheSkinOfTheListChangesNothing) {
   c.rebuild(b.s, 0.0, kernel.support() * 1.4);
   c.evaluate(b.s, 0.0, wide);
   EXPECT_GT(c.neighbours().entries(), a.neighbours().entries() * 5 / 4);  // the skin is there
+  EXPECT_TRUE(c.active().usable);  // the pair pass read the compacted active entries
   expect_same_rates(tight, wide);
+}
+
+// A list with more slots in a block than a one-byte active entry can name (a cutoff of
+// 3.6 support here; in a run, a ~7× local compression) is not compacted: the pair pass reads
+// the whole list and must give the same bits.
+TEST(PairPasses, AListTooLongToCompactGivesTheSameBits) {
+  BuiltScene b = busy_scene(Geometry::planar, Reconstruction::muscl);
+  const double h = b.c.numerics.h_over_spacing * b.c.scene.spacing;
+  const Kernel kernel(b.c.numerics.kernel, h);
+  Rates tight, huge;
+  RateStage a(interaction_options(b.c), kernel, b.c.scene.geometry, b.c.walls);
+  a.rebuild(b.s, 0.0, kernel.support() * (1.0 + 1e-9));
+  a.evaluate(b.s, 0.0, tight);
+  RateStage c(interaction_options(b.c), kernel, b.c.scene.geometry, b.c.walls);
+  c.rebuild(b.s, 0.0, kernel.support() * 3.6);
+  c.evaluate(b.s, 0.0, huge);
+  ASSERT_GT(*std::max_element(c.neighbours().slots.begin(), c.neighbours().slots.end()),
+            ActiveNeighbours::kMaxSlots);
+  EXPECT_FALSE(c.active().usable);
+  expect_same_rates(tight, huge);
 }
 
 // Halo rows: the domain x < 0 of the scene owns its particles and sees every particle of the

@@ -65,7 +65,7 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
       R cx(0.0), cy(0.0), px(0.0), py(0.0);  // foreign colour gradients: body and plane slots
       const std::size_t base = nl.offset[blk] + static_cast<std::size_t>(q) * W;
       const std::int32_t* idx = &nl.index[base];
-      std::int32_t* out = &act.index[base];  // the active entries, lane by lane
+      std::uint8_t* out = act.usable ? &act.slot[base] : nullptr;  // active entries, lane by lane
       int* count = &block_count[q * W];
       for (int s = 0; s < nl.slots[blk]; ++s, idx += B) {
         const PairParticle<R> b = pair_gather::rows<W>(t, idx, reads);
@@ -73,7 +73,10 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
         const R r2 = dx * dx + dy * dy;
         const auto inside = r2 < support2;
         for (int bits = inside.bits(), l = 0; bits; bits >>= 1, ++l)
-          if (bits & 1) out[static_cast<std::size_t>(count[l]++) * B + static_cast<std::size_t>(l)] = idx[l];
+          if (bits & 1) {
+            if (out) out[static_cast<std::size_t>(count[l]) * B + static_cast<std::size_t>(l)] = static_cast<std::uint8_t>(s);
+            ++count[l];
+          }
         const auto use = gradient_partner(a, b) && inside;
         const R r = simd::sqrt(r2);
         const R wr = kern.abs_derivative(r) / r;
@@ -104,12 +107,14 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
         t.plane_colour[2 * i + 1] = Colour ? py.lane(l) : 0.0;
       }
     }
-    // The block's active slot count; lanes with fewer entries point at the sentinel past theirs.
+    // The block's active slot count; lanes with fewer entries hold kNone past theirs.
     const int most = *std::max_element(block_count, block_count + B);
-    std::int32_t* out = &act.index[nl.offset[blk]];
-    for (int l = 0; l < B; ++l)
-      for (int s = block_count[l]; s < most; ++s) out[static_cast<std::size_t>(s) * B + static_cast<std::size_t>(l)] = nl.sentinel;
     act.slots[blk] = most;
+    if (!act.usable) continue;
+    std::uint8_t* out = &act.slot[nl.offset[blk]];
+    for (int l = 0; l < B; ++l)
+      for (int s = block_count[l]; s < most; ++s)
+        out[static_cast<std::size_t>(s) * B + static_cast<std::size_t>(l)] = ActiveNeighbours::kNone;
   }
 }
 

@@ -49,8 +49,20 @@ void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView&
         a_pcy = R::load(py);
       }
       PairRatesT<R> acc{R(0.0), R(0.0), R(0.0), R(0.0), R(0.0), R(0.0), R(0.0), R(0.0)};
-      const std::int32_t* idx = &nl.index[nl.offset[blk] + static_cast<std::size_t>(q) * W];
-      for (int slot = 0; slot < nl.slots[blk]; ++slot, idx += B) {
+      const std::size_t base = nl.offset[blk] + static_cast<std::size_t>(q) * W;
+      const std::int32_t* list = &nl.index[base];
+      const std::uint8_t* act = nl.active ? &nl.active[base] : nullptr;
+      for (int slot = 0; slot < nl.slots[blk]; ++slot) {
+        // The rows of this slot: the list's, or those the active entries name (neighbour_list.hpp)
+        std::int32_t idx[W];
+        for (int l = 0; l < W; ++l) {
+          if (!act) {
+            idx[l] = list[static_cast<std::size_t>(slot) * B + static_cast<std::size_t>(l)];
+          } else {
+            const std::uint8_t a = act[static_cast<std::size_t>(slot) * B + static_cast<std::size_t>(l)];
+            idx[l] = a == ActiveNeighbours::kNone ? nl.sentinel : list[static_cast<std::size_t>(a) * B + static_cast<std::size_t>(l)];
+          }
+        }
         PairParticle<R> b = pair_gather::rows<W>(t, idx, reads);
         const R dx = b.bx + (b.px - a.px), dy = b.by + (b.py - a.py);  // pair_inputs.hpp
         const PairGeometry<R> geo = pair_geometry(dx, dy, kern);

@@ -41,29 +41,43 @@ struct NeighbourList {
 /// The entries of a neighbour list within the kernel support at one stage, in the same order
 /// and block layout, each lane's entries moved to the front of its slots: written by the
 /// gradient pass, read by the pair pass, so the skin and the padding cost nothing there.
+/// An entry is the list slot it came from (one byte, not the 4-byte row: ~130 B per particle
+/// less at h = 1.5 Δ), kNone past each lane's count. A list with more than kMaxSlots slots in
+/// a block (a local compression of ~7×) is not compacted (`usable` false): the pair pass then
+/// reads the full list, which gives the same sums bit for bit (out-of-support entries add
+/// nothing and the in-support ones come in the same order).
 struct ActiveNeighbours {
-  std::vector<std::int32_t> index;  // the list's offsets; sentinel past each lane's count
+  static constexpr std::uint8_t kNone = 255;
+  static constexpr std::int32_t kMaxSlots = 255;  // slot numbers 0 … 254
+  bool usable = false;
+  std::vector<std::uint8_t> slot;   // list slot of each active entry; kNone past a lane's count
   std::vector<std::int32_t> slots;  // per block: the largest active count of its lanes
-  /// Size for `list` (a rebuild): every slot the sentinel.
+  /// Size for `list` (a rebuild): every entry kNone.
   void reset(const NeighbourList& list) {
-    assign_with_headroom(index, list.index.size(), list.sentinel);
+    usable = true;
+    for (const std::int32_t m : list.slots) usable = usable && m <= kMaxSlots;
+    assign_with_headroom(slot, usable ? list.index.size() : 0, kNone);
     slots.assign(list.slots.size(), 0);
   }
-  std::size_t bytes() const { return (index.capacity() + slots.capacity()) * sizeof(std::int32_t); }
+  std::size_t bytes() const { return slot.capacity() + slots.capacity() * sizeof(std::int32_t); }
 };
 
-/// What a pass iterates: a list's blocks, or its active entries.
+/// What a pass iterates: a list's blocks, or its active entries (`active` not null: the row
+/// of lane l at active slot s is index[offset + active[offset + s·kBlock + l]·kBlock + l]).
 struct NeighbourView {
   const std::int32_t* index;
   const std::int32_t* slots;
   const std::size_t* offset;
   std::size_t blocks;
+  const std::uint8_t* active = nullptr;
+  std::int32_t sentinel = 0;
 };
 inline NeighbourView view(const NeighbourList& l) {
-  return {l.index.data(), l.slots.data(), l.offset.data(), l.blocks()};
+  return {l.index.data(), l.slots.data(), l.offset.data(), l.blocks(), nullptr, l.sentinel};
 }
 inline NeighbourView view(const NeighbourList& l, const ActiveNeighbours& a) {
-  return {a.index.data(), a.slots.data(), l.offset.data(), l.blocks()};
+  if (!a.usable) return view(l);
+  return {l.index.data(), a.slots.data(), l.offset.data(), l.blocks(), a.slot.data(), l.sentinel};
 }
 
 /// Scratch of the build, kept between builds so a rebuild allocates nothing.

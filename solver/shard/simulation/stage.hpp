@@ -38,6 +38,7 @@ class RateStage {
                 StepProfile* profile = nullptr);
 
   const NeighbourList& neighbours() const { return list_; }
+  const ActiveNeighbours& active() const { return active_; }
   const PairInputs& inputs() const { return inputs_; }
   const Images& images() const { return images_; }
   const InteractionDriver& driver() const { return driver_; }
