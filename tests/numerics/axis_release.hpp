@@ -6,10 +6,10 @@
 // under a hydrostatic pressure P(r) = P0 inside r ≤ R − w, falling to zero at r = R as
 // cos²(π/2 (r − R + w)/w) (w = 0: a uniform P0, a sharp release). The surface is free, so at
 // t = 0 a release wave runs inwards; converging, it grows as (R/r)^½ and turns to radial
-// tension at and after its arrival at the axis (t ≈ R/c_L). For w = 0 the continuum answer
-// is unbounded at the axis at t = R/c_L (in the acoustic limit the axis stress is
-// P0 (1 − c t/√(c²t² − R²)) for t > R/c, before the first reflection), so its peak is set
-// by how sharp the front is: a numerical answer grows with resolution. A taper of width w
+// tension at and after its arrival at the axis (t ≈ R/c_L). For w = 0 the release is a step
+// and the continuum answer is unbounded at the axis at t = R/c_L (for a pressurised disc in
+// an unbounded acoustic medium the axis pressure is P0 (1 − c t/√(c²t² − R²)) for t > R/c),
+// so its peak is set by how sharp the front is: a numerical answer grows with resolution. A taper of width w
 // makes the answer finite, and both solvers must converge to it.
 //
 // Shard's scene: an axisymmetric slab `slab_rows` particles long in x between two symmetry

@@ -47,10 +47,10 @@ TEST_P(TaperedRelease, ConvergesToTheReferenceOnAndNearTheAxis) {
   const std::vector<ReleaseResult> r =
       run_resolutions(0.25, Y, Y > 0 ? "elastic-plastic, taper R/4" : "elastic, taper R/4");
   // Observed (20, 40, 80 particles across R): the mean errors of σ_rr, σ_θθ and v_r near
-  // the axis fall by 0.52–0.59 from 20 to 40 and by 0.35–0.43 from 40 to 80 (rates 0.8–1.5),
+  // the axis fall by 0.49–0.59 from 20 to 40 and by 0.35–0.42 from 40 to 80 (rates 0.76–1.5),
   // elastic and elastic–plastic. Asserted: each falls by at least 0.8 and then 0.6 (rates
   // ≥ 0.3 and ≥ 0.7), and at 80 is below 0.025 P0 (the first-order extrapolation of the
-  // 40-particle errors, ≤ 0.046, is 0.023; observed ≤ 0.017).
+  // 40-particle errors, ≤ 0.0453, is 0.023; observed ≤ 0.0166).
   auto falls = [&](double ReleaseResult::*e, const char* name) {
     EXPECT_LT(r[1].*e, 0.8 * (r[0].*e)) << name;
     EXPECT_LT(r[2].*e, 0.6 * (r[1].*e)) << name;
@@ -60,12 +60,12 @@ TEST_P(TaperedRelease, ConvergesToTheReferenceOnAndNearTheAxis) {
   falls(&ReleaseResult::l1_tt, "sigma_tt");
   falls(&ReleaseResult::l1_v, "v_r");
   // The first row (y = Δ/2) alone: observed 0.12 → 0.074 → 0.027 (elastic), 0.095 → 0.057 →
-  // 0.027 (plastic); asserted falling and below 0.04 at 80.
+  // 0.026 (plastic); asserted falling and below 0.04 at 80.
   EXPECT_LT(r[1].l1_first_rr, r[0].l1_first_rr);
   EXPECT_LT(r[2].l1_first_rr, r[1].l1_first_rr);
   EXPECT_LT(r[2].l1_first_rr, 0.04);
   // The peak radial tension on the axis (first row) converges on the reference's: observed
-  // −24 %, −10 %, +0.1 % (elastic) and −15 %, −13 %, −5.6 % (plastic: the error halves from
+  // −24 %, −10 %, +0.2 % (elastic) and −15 %, −13 %, −5.6 % (plastic: the error halves from
   // 40 to 80, so 8 % bounds it at 80 with margin). Asserted: at 80 within 8 % and at most half
   // the 20-particle error. Shard is not above the reference: no spurious axis tension.
   auto peak_error = [](const ReleaseResult& x) { return x.peak_shard / x.peak_ref - 1; };
@@ -83,8 +83,8 @@ TEST(SharpRelease, AxisTensionGrowsWithResolutionAndStaysBelowTheReference) {
   // A uniform P0 released at once: the continuum answer is unbounded at the axis at
   // t = R/c_L (axis_release.hpp), so the axis peak is set by the front's sharpness. Observed:
   // Shard's peak 2.56, 3.14, 3.96 P0 at 20, 40, 80 particles across R (×1.23–1.26 per
-  // doubling), below the sharper 2000-cell reference at the same radius (5.0–7.2 P0);
-  // the mean error near the axis falls by 0.66–0.67 per doubling. Asserted: the peak grows
+  // doubling), below the sharper 2000-cell reference at the same radius (4.9–6.8 P0);
+  // the mean error near the axis falls by 0.65–0.67 per doubling. Asserted: the peak grows
   // by > 1.1 per doubling and stays below the reference's; the error falls by < 0.8.
   const std::vector<ReleaseResult> r = run_resolutions(0.0, 0.0, "elastic, sharp");
   for (std::size_t k = 0; k < r.size(); ++k) {
