@@ -29,9 +29,9 @@ struct RadialMaterial {
 struct RadialOptions {
   double radius = 0.01;  // m, the initial (given-state) radius
   int cells = 400;
-  double cfl = 0.5;              // Δt = cfl · min Δr / c_L
-  double viscosity_linear = 0.1;   // c1 of q (0 = none)
-  double viscosity_quadratic = 1.0;  // c2 of ρ (c2 Δr D_rr)² in compression
+  double cfl = 0.5;  // Δt ≤ cfl · Δr0 / c_L (the initial spacing: the strains are small)
+  double viscosity_linear = 0.1;     // c1 of q = c1 ρ c_L Δr D_rr (0 = none)
+  double viscosity_quadratic = 1.0;  // c2 of −c2 ρ (Δr D_rr)², added in compression only
 };
 
 /// Radial-cylinder state and stepping. The initial state is given as functions of the
