@@ -27,6 +27,14 @@ Definitions, for every frame of RUN_DIR/particles.pvd (time t):
   front_surface  the same as front over the particles that started (t = 0, by "id") in the
                body's outermost lattice row, y = y1 - Δ/2 (in a rod: the free surface).
   front_axis   the same over the innermost row, y = y0 + Δ/2 (in a rod: the axis).
+  front_section  where at least half of the body's cross-section has failed, counted from the
+               face: the lattice columns (particles that started at one x) are taken in order
+               from the face, each with its failed fraction (the failed share of the column's
+               volume: weights y at t = 0 in an axisymmetric body, i.e. ring volumes, equal
+               weights in a planar one); front_section is the mean distance of the column's
+               particles of the last column of the run from the face whose fraction is >= 0.5.
+               An integral measure: a one-particle failed layer along the surface or the axis,
+               which moves front_connected, moves it only through its share of the section.
   Layers and neighbours are Lagrangian (shard_run.Layers): a surface particle stays in the
   surface layer however far it moves. A frame with no failed particle in a set gives NaN.
 
@@ -61,7 +69,7 @@ import numpy as np  # noqa: E402
 import figure_style as fs  # noqa: E402
 import shard_run  # noqa: E402
 
-COLUMNS = ["time", "front", "front_surface", "front_axis", "front_connected"]
+COLUMNS = ["time", "front", "front_surface", "front_axis", "front_connected", "front_section"]
 _LENGTH = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "µm": 1e-6}
 
 
@@ -102,11 +110,32 @@ def attached_to_face(failed_cells: np.ndarray) -> np.ndarray:
     return np.isin(labels, keep)
 
 
+def section_front(f, sel: np.ndarray, threshold: float, layers, weight_y: bool,
+                  origin_velocity: float) -> float:
+    """front_section of one frame (module docstring): `sel` marks the body's particles."""
+    pos, found = layers.index_of(f.arrays["id"][sel])
+    if not found.any():
+        return math.nan
+    col = layers.cols[pos[found]]
+    rows = layers.rows[pos[found]]
+    w = (layers.y0 / layers.spacing + rows + 0.5) if weight_y else np.ones(rows.size)  # ∝ y at t = 0
+    failed = f.arrays["D"][sel][found] >= threshold
+    total = np.bincount(col, weights=w, minlength=layers.n_cols)
+    frac = np.bincount(col, weights=w * failed, minlength=layers.n_cols) / np.where(total > 0, total, 1.0)
+    below = np.flatnonzero(frac < 0.5)
+    last = (below[0] if below.size else layers.n_cols) - 1
+    if last < 0:
+        return math.nan
+    dist = layers.sign * (f.points[sel][found][col == last, 0] - origin_velocity * f.time)
+    return float(dist.mean())
+
+
 def front_series(run: shard_run.Run, body: str = "target", threshold: float = 0.99,
                  origin_velocity: float = 0.0) -> dict:
     """{column: array over frames} with the columns of COLUMNS (see the module docstring)."""
     b = run.body_index(body)
     layers = run.layers(body)
+    weight_y = run.geometry == "axisymmetric"
     rows = {c: [] for c in COLUMNS}
     for i in range(len(run.frames)):
         f = run.frame(i)
@@ -128,6 +157,7 @@ def front_series(run: shard_run.Run, body: str = "target", threshold: float = 0.
         conn = np.zeros(len(pos), dtype=bool)
         conn[found] = attached[layers.cols[pos[found]], layers.rows[pos[found]]]
         rows["front_connected"].append(_max_or_nan(dist[conn]))
+        rows["front_section"].append(section_front(f, sel, threshold, layers, weight_y, origin_velocity))
     return {k: np.array(v, dtype=float) for k, v in rows.items()}
 
 
@@ -317,6 +347,7 @@ def main(argv=None) -> int:
           + (f", {beyond * 1e3:.3f} mm beyond the attached zone: failure detached from it"
              if math.isfinite(beyond) and beyond > 2 * spacing else ""))
     print(f"surface layer {mm(series['front_surface'][-1])}, axis layer {mm(series['front_axis'][-1])}")
+    print(f"half the cross-section failed (front_section) to {mm(series['front_section'][-1])}")
     if t > 0 and math.isfinite(conn):
         print(f"mean speed of the attached zone front_connected(t)/t: {conn / t * 1e-3:.3f} mm/us")
     for c, k in sorted(jumps.items(), key=lambda kv: kv[1]):

@@ -150,6 +150,7 @@ class Layers:
     sign: float
     cols: np.ndarray = None  # their column index from the face nearest x = 0, aligned with ids
     n_cols: int = 0
+    y0: float = 0.0          # the body's lower edge: row l starts at y0 + (l + ½) Δ
 
     def index_of(self, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(position in self.ids, found) for each id."""
@@ -391,4 +392,4 @@ class Run:
         face = float(spec["x"][0]) if sign > 0 else -float(spec["x"][1])  # s·x of the near face
         cols = np.floor((sign * f0.points[sel, 0] - face) / d + 1e-6).astype(int)
         return Layers(ids=ids[order], rows=rows[order], n_rows=int(rows.max()) + 1, spacing=d, sign=sign,
-                      cols=cols[order], n_cols=int(cols.max()) + 1)
+                      cols=cols[order], n_cols=int(cols.max()) + 1, y0=y0)

@@ -44,6 +44,11 @@ function(pp_test name)
   endif()
 endfunction()
 
+# The front-convergence study script end to end at 1 mm (two ~1 s runs), with the rate limit's
+# exact consequence D(t) <= rate t.
+pp_test(front_convergence_script COMMAND ${PY} ${HERE}/check_front_convergence.py ${PP}
+        $<TARGET_FILE:shard> ${OUT}/front_convergence)
+
 # (a) the front definition on a synthetic series with a known answer (no simulation).
 set(SYN ${OUT}/synthetic_run)
 pp_test(synthetic_write SETUP pp_synth COMMAND ${PY} ${HERE}/write_synthetic_run.py ${SYN})
