@@ -20,6 +20,7 @@ add_library(shard_numerics OBJECT
   parallel/migration.cpp
   parallel/halo.cpp
   parallel/gather.cpp
+  parallel/id_blocks.cpp
   parallel/contact_gap_ranks.cpp
   parallel/domain.cpp
 )

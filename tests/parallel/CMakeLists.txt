@@ -16,6 +16,19 @@ foreach(np 1 2 3 4)
     ENVIRONMENT "${SHARD_MPI_ENV}" LABELS parallel PROCESSORS 2 TIMEOUT 300)
 endforeach()
 
+# Checkpoints written collectively with parallel HDF5: the serial file, and restarts from it.
+add_executable(test_collective_checkpoint test_collective_checkpoint.cpp)
+target_link_libraries(test_collective_checkpoint PRIVATE shard_output shardlib GTest::gtest MPI::MPI_CXX)
+target_compile_options(test_collective_checkpoint PRIVATE ${SHARD_WARNINGS})
+target_compile_definitions(test_collective_checkpoint PRIVATE
+  SHARD_TEST_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/cases/materials")
+foreach(np 1 2 3 4)
+  add_test(NAME parallel_collective_checkpoint_np${np}
+           COMMAND ${SHARD_MPIEXEC} --oversubscribe -np ${np} $<TARGET_FILE:test_collective_checkpoint>)
+  set_tests_properties(parallel_collective_checkpoint_np${np} PROPERTIES
+    ENVIRONMENT "${SHARD_MPI_ENV}" LABELS parallel PROCESSORS 2 TIMEOUT 300)
+endforeach()
+
 # The command line under mpirun (check_mpi_cli.sh says what each mode asserts).
 foreach(mode matches_serial bad_input one_rank_fails sigterm)
   add_test(NAME parallel_cli_${mode}

@@ -3,8 +3,10 @@
 #  matches_serial  3 ranks vs the serial run of the coarse glass-rod pair: history.csv, the
 #                  probe CSVs and the checkpoints' particle data identical, summary.json equal
 #                  but for wall time, rate, "ranks" and "parallel" (per-rank traffic); every frame (.pvtu) equal through
-#                  postprocess/shard_run.py; then the 3-rank checkpoint at 1 us restarted on 2
-#                  ranks equals the serial restart (checkpoint, history) and the uninterrupted run.
+#                  postprocess/shard_run.py; the checkpoints (written collectively by the 3 ranks
+#                  with parallel HDF5) equal the serial ones as whole files (every dataset and
+#                  attribute but the case text, which names the run directory); then the 3-rank checkpoint at 1 us restarted on 2 ranks and on 1
+#                  equals the serial restart (checkpoint, history) and the uninterrupted run.
 #  bad_input       a bad case on 2 ranks: exit 2, one stderr line (rank 0's), nothing written.
 #  one_rank_fails  a numerical failure on one rank of 2 (data/one_rank_fails.toml): exit 3 for
 #                  the job, the serial run's one-line diagnosis, status "failed", the last good
@@ -31,6 +33,8 @@ matches_serial)
   done
   for ck in t_000001.000000us.h5 t_000002.000000us.h5; do
     h5diff "$work/serial/checkpoints/$ck" "$work/np3/checkpoints/$ck" /particles /particles || no "checkpoint $ck differs"
+    # Every dataset and attribute; /case_toml names the run's own directory, so it differs.
+    h5diff --exclude-path /case_toml "$work/serial/checkpoints/$ck" "$work/np3/checkpoints/$ck" || no "checkpoint $ck: the files differ"
   done
   /usr/bin/python3 - "$work/serial/summary.json" "$work/np3/summary.json" <<'PY' || no "summary.json differs"
 import json, sys
@@ -55,6 +59,13 @@ PY
   h5diff "$work/serial/checkpoints/t_000002.000000us.h5" "$work/np3to2/checkpoints/t_000002.000000us.h5" \
       /particles /particles || no "3 -> 2 rank restart differs from the uninterrupted run"
   cmp "$work/serial_re/history.csv" "$work/np3to2/history.csv" || no "restarted history.csv differs"
+  # The 3-rank checkpoint restarted on one process (no mpirun).
+  cp -r "$work/np3" "$work/np3to1"
+  "$shard" run "$cases/glass_rod_pair.toml" --out "$work/np3to1" "${sets[@]}" \
+      --restart "$work/np3to1/checkpoints/t_000001.000000us.h5" || no "serial restart of the 3-rank checkpoint"
+  h5diff "$work/serial/checkpoints/t_000002.000000us.h5" "$work/np3to1/checkpoints/t_000002.000000us.h5" \
+      /particles /particles || no "3 -> 1 rank restart differs from the uninterrupted run"
+  cmp "$work/serial_re/history.csv" "$work/np3to1/history.csv" || no "3 -> 1 rank restarted history.csv differs"
   ;;
 bad_input)
   err=$("${mpi[@]}" -np 2 "$shard" run "$cases/../tests/cli/data/bad_wrong_dimension.toml" --out "$work/bad" 2>&1 >/dev/null)

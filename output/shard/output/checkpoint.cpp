@@ -3,10 +3,12 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "shard/output/atomic_file.hpp"
+#include "shard/parallel/id_blocks.hpp"
 #include "shard/particles/field_registry.hpp"
 
 namespace shard::output {
@@ -36,9 +38,12 @@ class H5 {
   }
   hid_t get() const { return id_; }
   bool ok() const { return id_ >= 0; }
-  void reset() {
-    if (id_ >= 0 && close_) close_(id_);
+  void reset() { close_now(); }
+  /// Close now; the close function's status (an MPI-IO file's close is collective).
+  herr_t close_now() {
+    const herr_t rc = id_ >= 0 && close_ ? close_(id_) : 0;
     id_ = -1;
+    return rc;
   }
 
  private:
@@ -60,47 +65,165 @@ struct QuietHdf5 {
 const char* geometry_name(Geometry g) { return g == Geometry::planar ? "planar" : "axisymmetric"; }
 
 // ---- writing helpers
-void fail(const fs::path& p, const std::string& what) {
+[[noreturn]] void fail(const fs::path& p, const std::string& what) {
   throw IoError("cannot write checkpoint " + p.string() + ": " + what);
 }
 
-void attr_string(hid_t obj, const char* name, const std::string& v, const fs::path& p) {
+// One file written by one process (the default sec2 driver, whole arrays), or by every rank
+// of a communicator at once (the MPI-IO driver: the same metadata calls with the same values
+// on every rank, as HDF5 requires, and each rank's rows as a hyperslab of one collective
+// write). Every outcome is agreed before the next call, so a failure on one rank throws on
+// all of them at the same point and no rank is left waiting in a collective call.
+class Writer {
+ public:
+  Writer(const parallel::Communicator& comm, const fs::path& target, std::size_t offset,
+         std::size_t mine, std::size_t total)
+      : comm_(comm), target_(target), offset_(offset), mine_(mine), total_(total) {}
+
+  bool collective() const { return !comm_.serial(); }
+  bool root() const { return comm_.is_root(); }
+  std::size_t mine() const { return mine_; }
+  std::size_t total() const { return total_; }
+  /// Throws on every rank if `ok` is false on any.
+  void check(bool ok, const std::string& what) const {
+    if (collective() ? comm_.any(!ok) : !ok) fail(target_, what);
+  }
+
+  H5 create(const fs::path& file) const {
+    H5 fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    if (collective()) {
+      H5Pset_fapl_mpio(fapl.get(), comm_.handle(), MPI_INFO_NULL);
+      H5Pset_coll_metadata_write(fapl.get(), true);  // metadata flushed by collective writes
+    }
+    H5 f(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+    check(f.ok(), "cannot create " + file.string());
+    return f;
+  }
+  /// The transfer property: collective MPI-IO on several ranks, the default on one.
+  hid_t transfer() {
+    if (!collective()) return H5P_DEFAULT;
+    if (!dxpl_.ok()) {
+      dxpl_ = H5(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+      H5Pset_dxpl_mpio(dxpl_.get(), H5FD_MPIO_COLLECTIVE);
+    }
+    return dxpl_.get();
+  }
+  /// Write this rank's rows of a 1-D dataset of total() entries; true on success.
+  bool write_rows(hid_t d, hid_t mem_type, const void* data) {
+    if (total_ == 0) return true;
+    if (!collective()) return H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+    const hsize_t n[1] = {static_cast<hsize_t>(std::max<std::size_t>(mine_, 1))};
+    const hsize_t all[1] = {static_cast<hsize_t>(total_)};
+    const hsize_t start[1] = {static_cast<hsize_t>(offset_)}, count[1] = {static_cast<hsize_t>(mine_)};
+    H5 mem(H5Screate_simple(1, n, nullptr), H5Sclose);
+    H5 file(H5Screate_simple(1, all, nullptr), H5Sclose);
+    if (mine_ > 0) {
+      H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+    } else {  // a rank with no rows still takes part in the collective write
+      H5Sselect_none(mem.get());
+      H5Sselect_none(file.get());
+    }
+    static const double dummy = 0;
+    return H5Dwrite(d, mem_type, mem.get(), file.get(), transfer(), mine_ > 0 ? data : &dummy) >= 0;
+  }
+  /// Write a scalar dataset: rank 0 writes, the others select nothing.
+  bool write_scalar(hid_t d, hid_t mem_type, const void* data) {
+    if (!collective()) return H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+    H5 mem(H5Screate(H5S_SCALAR), H5Sclose);
+    H5 file(H5Screate(H5S_SCALAR), H5Sclose);
+    if (!root()) {
+      H5Sselect_none(mem.get());
+      H5Sselect_none(file.get());
+    }
+    return H5Dwrite(d, mem_type, mem.get(), file.get(), transfer(), data) >= 0;
+  }
+
+ private:
+  const parallel::Communicator& comm_;
+  fs::path target_;
+  std::size_t offset_, mine_, total_;
+  H5 dxpl_;
+};
+
+void attr_string(Writer& w, hid_t obj, const char* name, const std::string& v) {
   H5 type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.get(), v.size() + 1);  // room for the NUL of H5T_STR_NULLTERM
   H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   H5 space(H5Screate(H5S_SCALAR), H5Sclose);
   H5 a(H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!a.ok() || H5Awrite(a.get(), type.get(), v.c_str()) < 0)
-    fail(p, std::string("attribute ") + name);
+  w.check(a.ok() && H5Awrite(a.get(), type.get(), v.c_str()) >= 0, std::string("attribute ") + name);
 }
 
 template <class T>
-void attr_scalar(hid_t obj, const char* name, T v, hid_t type, const fs::path& p) {
+void attr_scalar(Writer& w, hid_t obj, const char* name, T v, hid_t type) {
   H5 space(H5Screate(H5S_SCALAR), H5Sclose);
   H5 a(H5Acreate2(obj, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!a.ok() || H5Awrite(a.get(), type, &v) < 0) fail(p, std::string("attribute ") + name);
+  w.check(a.ok() && H5Awrite(a.get(), type, &v) >= 0, std::string("attribute ") + name);
 }
 
 template <class T>
-void dataset(hid_t group, const char* name, const T* data, std::size_t n, hid_t mem_type,
-             hid_t file_type, const char* units, const fs::path& p, std::string_view meaning = {}) {
-  const hsize_t dims[1] = {static_cast<hsize_t>(n)};
+void dataset(Writer& w, hid_t group, const char* name, const T* data, hid_t mem_type, hid_t file_type,
+             const char* units, std::string_view meaning = {}) {
+  const hsize_t dims[1] = {static_cast<hsize_t>(w.total())};
   H5 space(H5Screate_simple(1, dims, nullptr), H5Sclose);
   H5 dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (n > 0 && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+  if (dims[0] > 0 && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
     const hsize_t chunk[1] = {std::min<hsize_t>(dims[0], 65536)};
     H5Pset_chunk(dcpl.get(), 1, chunk);
     H5Pset_shuffle(dcpl.get());
     H5Pset_deflate(dcpl.get(), 4);
   }
   H5 d(H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
-  if (!d.ok()) fail(p, std::string("dataset ") + name);
-  if (n > 0 && H5Dwrite(d.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    fail(p, std::string("dataset ") + name);
-  attr_string(d.get(), "units", units, p);
+  w.check(d.ok(), std::string("dataset ") + name);
+  w.check(w.write_rows(d.get(), mem_type, data), std::string("dataset ") + name);
+  attr_string(w, d.get(), "units", units);
   // What the array is, from the field registry: in particular that sxx … szz are the
   // deviator S, where the VTU "stress" and the probe CSVs' sxx … are Cauchy stress.
-  if (!meaning.empty()) attr_string(d.get(), "meaning", std::string(meaning).c_str(), p);
+  if (!meaning.empty()) attr_string(w, d.get(), "meaning", std::string(meaning));
+}
+
+// The file's content (the layout of checkpoint.hpp): `s` holds this process's rows.
+void write_content(Writer& w, hid_t root, const ParticleStore& s, double time,
+                   std::int64_t step, double dt, Geometry geometry, const std::string& case_toml) {
+  attr_string(w, root, "format", "shard-checkpoint");
+  attr_scalar(w, root, "format_version", kFormatVersion, H5T_NATIVE_INT);
+  attr_string(w, root, "shard_version", SHARD_VERSION);
+  attr_scalar(w, root, "time", time, H5T_NATIVE_DOUBLE);
+  attr_scalar(w, root, "step", static_cast<long long>(step), H5T_NATIVE_LLONG);
+  attr_scalar(w, root, "dt", dt, H5T_NATIVE_DOUBLE);
+  attr_string(w, root, "geometry", geometry_name(geometry));
+  attr_scalar(w, root, "n_owned", static_cast<long long>(w.total()), H5T_NATIVE_LLONG);
+  attr_scalar(w, root, "has_deviator", s.has_deviator ? 1 : 0, H5T_NATIVE_INT);
+  attr_scalar(w, root, "has_plastic", s.has_plastic ? 1 : 0, H5T_NATIVE_INT);
+  attr_scalar(w, root, "has_damage", s.has_damage ? 1 : 0, H5T_NATIVE_INT);
+  attr_scalar(w, root, "has_temperature", s.has_temperature ? 1 : 0, H5T_NATIVE_INT);
+  {
+    H5 type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), case_toml.size() + 1);
+    H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
+    H5 space(H5Screate(H5S_SCALAR), H5Sclose);
+    H5 d(H5Dcreate2(root, "case_toml", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    w.check(d.ok() && w.write_scalar(d.get(), type.get(), case_toml.c_str()), "dataset case_toml");
+  }
+  H5 g(H5Gcreate2(root, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  w.check(g.ok(), "group particles");
+  const std::size_t n = w.mine();
+  // Every state field the store carries (field_registry.hpp), with its unit.
+  for (const StoreField& f : kStoreFields) {
+    if (!f.state || !s.carries(f.carrier)) continue;
+    const std::vector<double>& v = s.*(f.member);
+    const std::string name(f.name);
+    w.check(v.size() >= n, "store array " + name + " is shorter than n_owned");
+    const std::string units(f.name == "mass" ? mass_unit(geometry) : f.unit);
+    dataset(w, g.get(), name.c_str(), v.data(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, units.c_str(), f.meaning);
+  }
+  for (const IdentityField& f : kIdentityFields) {
+    const std::vector<std::int32_t>& v = s.*(f.member);
+    const std::string name(f.name);
+    w.check(v.size() >= n, "store array " + name + " is shorter than n_owned");
+    dataset(w, g.get(), name.c_str(), v.data(), H5T_NATIVE_INT32, H5T_STD_I32LE, "1", f.meaning);
+  }
+  w.check(H5Fflush(root, H5F_SCOPE_GLOBAL) >= 0, "flush");
 }
 
 // ---- reading helpers
@@ -159,52 +282,48 @@ void write_checkpoint(const fs::path& path, const ParticleStore& s, double time,
                       double dt, Geometry geometry, const std::string& case_toml) {
   QuietHdf5 quiet;
   AtomicFile out(path);
-  const std::size_t n = s.n_owned;
+  const parallel::Communicator one;
+  Writer w(one, path, 0, s.n_owned, s.n_owned);
   {
-    H5 file(H5Fcreate(out.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file.ok()) fail(path, "cannot create " + out.temp_path().string());
-    const hid_t root = file.get();
-    attr_string(root, "format", "shard-checkpoint", path);
-    attr_scalar(root, "format_version", kFormatVersion, H5T_NATIVE_INT, path);
-    attr_string(root, "shard_version", SHARD_VERSION, path);
-    attr_scalar(root, "time", time, H5T_NATIVE_DOUBLE, path);
-    attr_scalar(root, "step", static_cast<long long>(step), H5T_NATIVE_LLONG, path);
-    attr_scalar(root, "dt", dt, H5T_NATIVE_DOUBLE, path);
-    attr_string(root, "geometry", geometry_name(geometry), path);
-    attr_scalar(root, "n_owned", static_cast<long long>(n), H5T_NATIVE_LLONG, path);
-    attr_scalar(root, "has_deviator", s.has_deviator ? 1 : 0, H5T_NATIVE_INT, path);
-    attr_scalar(root, "has_plastic", s.has_plastic ? 1 : 0, H5T_NATIVE_INT, path);
-    attr_scalar(root, "has_damage", s.has_damage ? 1 : 0, H5T_NATIVE_INT, path);
-    attr_scalar(root, "has_temperature", s.has_temperature ? 1 : 0, H5T_NATIVE_INT, path);
-    {
-      H5 type(H5Tcopy(H5T_C_S1), H5Tclose);
-      H5Tset_size(type.get(), case_toml.size() + 1);
-      H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
-      H5 space(H5Screate(H5S_SCALAR), H5Sclose);
-      H5 d(H5Dcreate2(root, "case_toml", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-      if (!d.ok() || H5Dwrite(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, case_toml.c_str()) < 0)
-        fail(path, "dataset case_toml");
-    }
-    H5 g(H5Gcreate2(root, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    if (!g.ok()) fail(path, "group particles");
-    // Every state field the store carries (field_registry.hpp), with its unit.
-    for (const StoreField& f : kStoreFields) {
-      if (!f.state || !s.carries(f.carrier)) continue;
-      const std::vector<double>& v = s.*(f.member);
-      const std::string name(f.name);
-      if (v.size() < n) fail(path, "store array " + name + " is shorter than n_owned");
-      const std::string units(f.name == "mass" ? mass_unit(geometry) : f.unit);
-      dataset(g.get(), name.c_str(), v.data(), n, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, units.c_str(), path, f.meaning);
-    }
-    for (const IdentityField& f : kIdentityFields) {
-      const std::vector<std::int32_t>& v = s.*(f.member);
-      const std::string name(f.name);
-      if (v.size() < n) fail(path, "store array " + name + " is shorter than n_owned");
-      dataset(g.get(), name.c_str(), v.data(), n, H5T_NATIVE_INT32, H5T_STD_I32LE, "1", path, f.meaning);
-    }
-    if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) fail(path, "flush");
+    H5 file = w.create(out.temp_path());
+    write_content(w, file.get(), s, time, step, dt, geometry, case_toml);
   }
   out.commit();
+}
+
+void write_checkpoint(const fs::path& path, const parallel::Communicator& comm, const ParticleStore& s,
+                      double time, std::int64_t step, double dt, Geometry geometry,
+                      const std::string& case_toml) {
+  QuietHdf5 quiet;
+  // Rows in id order, the serial file's order: each rank first takes a consecutive block of
+  // ids (parallel/id_blocks.hpp), then writes it as one hyperslab.
+  parallel::IdBlock block;
+  try {
+    block = parallel::id_block(comm, s);
+  } catch (const std::runtime_error& e) {  // thrown on every rank alike
+    fail(path, e.what());
+  }
+  if (comm.serial()) return write_checkpoint(path, block.rows, time, step, dt, geometry, case_toml);
+  Writer w(comm, path, block.offset, block.rows.n_owned, block.total);
+  // One temporary name, rank 0's; rank 0 renames it over the target once every rank has
+  // closed the file (nothing is replaced if any step failed).
+  std::optional<AtomicFile> out;
+  if (comm.is_root()) out.emplace(path);
+  const fs::path temp = comm.broadcast(out ? out->temp_path().string() : std::string(), 0);
+  {
+    H5 file = w.create(temp);
+    write_content(w, file.get(), block.rows, time, step, dt, geometry, case_toml);
+    w.check(file.close_now() >= 0, "close");
+  }
+  comm.barrier();
+  std::string error;
+  if (out) try {
+      out->commit();
+    } catch (const IoError& e) {
+      error = e.what();
+    }
+  const std::string agreed = comm.broadcast(error, 0);
+  if (!agreed.empty()) throw IoError(agreed);
 }
 
 Checkpoint read_checkpoint(const fs::path& path) {

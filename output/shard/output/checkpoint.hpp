@@ -14,7 +14,14 @@
 //                         D dP sig_e sig_e_prev with has_damage, temperature with
 //                         has_temperature), and body, id.
 // Images and halo copies are not stored: they are rebuilt from the owned particles.
-// Written to a temporary name and renamed (atomic_file.hpp).
+// Rows are in id order, whoever writes them. Written to a temporary name and renamed
+// (atomic_file.hpp).
+//
+// A decomposed run writes the file collectively with parallel HDF5 (the MPI-IO driver):
+// every rank makes the same metadata calls, and writes the rows of a consecutive block of
+// ids (parallel/id_blocks.hpp) as a hyperslab of one collective H5Dwrite per dataset; rank
+// 0 renames the file after every rank has closed it. The data are those of the file a serial
+// run writes (h5diff finds no difference), so a restart reads it on any rank count.
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -22,6 +29,7 @@
 
 #include "shard/output/atomic_file.hpp"  // IoError
 #include "shard/core/types.hpp"
+#include "shard/parallel/communicator.hpp"
 #include "shard/particles/particle_store.hpp"
 
 namespace shard {
@@ -46,7 +54,13 @@ struct Checkpoint {
 /// Write the owned particles of `store` and the clock to `path` atomically. Throws IoError.
 void write_checkpoint(const std::filesystem::path& path, const ParticleStore& store, double time,
                       std::int64_t step, double dt, Geometry geometry, const std::string& case_toml);
-/// Convenience: the simulation's state.
+/// Collective over `comm`: every rank passes its owned particles (ids 0 … N − 1 over all
+/// ranks, each once, in any order), and one file holds them all in id order (on one rank, the
+/// function above after sorting by id). Throws IoError on every rank alike.
+void write_checkpoint(const std::filesystem::path& path, const parallel::Communicator& comm,
+                      const ParticleStore& owned, double time, std::int64_t step, double dt,
+                      Geometry geometry, const std::string& case_toml);
+/// Convenience: the simulation's state (collective when it is decomposed).
 void write_checkpoint(const std::filesystem::path& path, const Simulation& sim);
 
 /// Read a checkpoint. Throws IoError if it cannot be read or is not a Shard checkpoint.

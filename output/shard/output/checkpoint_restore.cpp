@@ -11,8 +11,12 @@
 namespace shard::output {
 
 void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) {
-  write_checkpoint(path, sim.particles(), sim.time(), sim.step(), sim.last_dt(),
-                   sim.scene_case().scene.geometry, sim.scene_case().as_run_toml);
+  if (sim.distributed())
+    write_checkpoint(path, sim.comm(), sim.particles(), sim.time(), sim.step(), sim.last_dt(),
+                     sim.scene_case().scene.geometry, sim.scene_case().as_run_toml);
+  else
+    write_checkpoint(path, sim.particles(), sim.time(), sim.step(), sim.last_dt(), sim.scene_case().scene.geometry,
+                     sim.scene_case().as_run_toml);
 }
 
 void restore_checkpoint(Simulation& sim, const Checkpoint& cp) {

@@ -205,18 +205,22 @@ class RunOutput {
   }
 
   void checkpoint() {
-    // A decomposed run's state is gathered on rank 0 in id order and written there: the
-    // file a serial run writes, readable on any rank count.
-    ParticleStore gathered;
-    const bool gather = decomposed(sim_);
-    if (gather) gathered = parallel::gather_by_id(comm_, sim_.particles());
+    // A decomposed run writes one file collectively (parallel HDF5, checkpoint.hpp): each
+    // rank its block of ids; the file a serial run writes, readable on any rank count.
     collectively(comm_, [&] {
       if (!root_) return;
       std::error_code ec;
       std::filesystem::create_directories(rd_.checkpoints_dir(), ec);
       if (ec) throw IoError("cannot create " + rd_.checkpoints_dir().string() + ": " + ec.message());
-      write_checkpoint(rd_.checkpoint(sim_.time()), gather ? gathered : sim_.particles(), sim_.time(),
-                       sim_.step(), sim_.last_dt(), c_.scene.geometry, c_.as_run_toml);
+    });
+    const std::filesystem::path path = rd_.checkpoint(sim_.time());
+    collectively(comm_, [&] {
+      if (decomposed(sim_))
+        write_checkpoint(path, comm_, sim_.particles(), sim_.time(), sim_.step(), sim_.last_dt(), c_.scene.geometry,
+                         c_.as_run_toml);
+      else if (root_)
+        write_checkpoint(path, sim_.particles(), sim_.time(), sim_.step(), sim_.last_dt(), c_.scene.geometry,
+                         c_.as_run_toml);
     });
     last_checkpoint_step_ = sim_.step();
   }

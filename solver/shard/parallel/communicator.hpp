@@ -35,6 +35,9 @@ class Communicator {
   int size() const { return size_; }
   bool serial() const { return size_ == 1; }
   bool is_root() const { return rank_ == 0; }
+  /// The MPI communicator, for libraries that take one (parallel HDF5); MPI_COMM_NULL on
+  /// one rank.
+  MPI_Comm handle() const { return comm_; }
 
   // Reductions over every rank (exact: min, max and integer sums do not depend on the order).
   double min(double v) const;
