@@ -1,4 +1,4 @@
-// shard run CASE.toml [--out DIR] [--set KEY=VALUE ...] [--threads N] [--restart FILE.h5] [--force] [--quiet]
+// shard run CASE.toml [--out DIR] [--set KEY=VALUE ...] [--threads N] [--balance count|cost] [--restart FILE.h5] [--force] [--quiet]
 // shard run --resume DIR [--set KEY=VALUE ...] [--threads N] [--quiet]
 //
 // Every input is validated before anything is created: the case and its overrides (parser),
@@ -72,6 +72,8 @@ std::string run_dir_of(const std::string& checkpoint) {
 int run_command(const RunArgs& a) {
   if (a.threads && *a.threads < 1)
     input_error("command line", "--threads", std::to_string(*a.threads), "must be a positive integer");
+  if (a.balance && *a.balance != "count" && *a.balance != "cost")
+    input_error("command line", "--balance", *a.balance, "must be count or cost");
 
   std::optional<Resume> resume;
   if (a.resume) resume = resolve_resume(a);
@@ -139,6 +141,7 @@ int run_command(const RunArgs& a) {
   const parallel::Communicator world = parallel::Communicator::world();
   std::unique_ptr<Simulation> sim_ptr = build_simulation(c, world);
   Simulation& sim = *sim_ptr;
+  if (a.balance) sim.set_balance(*a.balance == "cost" ? parallel::Balance::cost : parallel::Balance::count);
   if (cp) {
     try {
       restore_checkpoint(sim, *cp);

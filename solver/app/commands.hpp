@@ -13,6 +13,7 @@ struct RunArgs {
   std::optional<std::string> out;
   std::vector<std::string> sets;
   std::optional<int> threads;
+  std::optional<std::string> balance;  // under mpirun: "count" or "cost" (parallel/domain.hpp)
   std::optional<std::string> restart;
   std::optional<std::string> resume;  // RUN_DIR: its case.toml and newest checkpoint
   bool force = false;                 // replace an existing run directory

@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so CASE may follow
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)");
+  run_cmd->add_option("--balance", run.balance,
+                      "Under mpirun: split the scene by particle count (default) or by cost (listed neighbours + per-particle work)")
+      ->type_name("count|cost");
   run_cmd->add_option("--restart", run.restart, "Continue from an HDF5 checkpoint of this case");
   run_cmd->add_option("--resume", run.resume, "Continue the run in RUN_DIR from its case.toml and newest checkpoint")
       ->type_name("RUN_DIR");

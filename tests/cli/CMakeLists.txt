@@ -38,6 +38,7 @@ shard_cli_input_error(set_no_equals      "--set"            run ${D}/good.toml -
 shard_cli_input_error(check_set_unknown  "body.nobody"      check ${D}/good.toml --set body.nobody.x=1)
 shard_cli_input_error(threads_not_int   "--threads"        run ${D}/good.toml --out out --threads abc)
 shard_cli_input_error(threads_zero       "--threads"        run ${D}/good.toml --out out --threads 0)
+shard_cli_input_error(balance_unknown    "--balance"        run ${D}/good.toml --out out --balance weight)
 shard_cli_input_error(out_is_a_file      "--out" TOUCH in_the_way run ${D}/good.toml --out in_the_way)
 shard_cli_input_error(out_under_a_file   "--out" TOUCH in_the_way run ${D}/good.toml --out in_the_way/run)
 shard_cli_input_error(restart_missing    "--restart"        run ${D}/good.toml --out out --restart missing.h5)

@@ -5,8 +5,10 @@
 #                  but for wall time, rate, "ranks" and "parallel" (per-rank traffic); every frame (.pvtu) equal through
 #                  postprocess/shard_run.py; the checkpoints (written collectively by the 3 ranks
 #                  with parallel HDF5) equal the serial ones as whole files (every dataset and
-#                  attribute but the case text, which names the run directory); then the 3-rank checkpoint at 1 us restarted on 2 ranks and on 1
-#                  equals the serial restart (checkpoint, history) and the uninterrupted run.
+#                  attribute but the case text, which names the run directory); then the
+#                  3-rank checkpoint at 1 us restarted on 2 ranks (split by cost, --balance
+#                  cost) and on 1 equals the serial restart (checkpoint, history) and the
+#                  uninterrupted run.
 #  bad_input       a bad case on 2 ranks: exit 2, one stderr line (rank 0's), nothing written.
 #  one_rank_fails  a numerical failure on one rank of 2 (data/one_rank_fails.toml): exit 3 for
 #                  the job, the serial run's one-line diagnosis, status "failed", the last good
@@ -50,7 +52,8 @@ PY
   xvfb-run -a pvpython "$here/compare_frames.py" "$work/serial" "$work/np3" || no "frames differ"
   # Restart: the 3-rank checkpoint at 1 us on 2 ranks, and the serial checkpoint serially.
   cp -r "$work/np3" "$work/np3to2"; cp -r "$work/serial" "$work/serial_re"
-  "${mpi[@]}" -np 2 "$shard" run "$cases/glass_rod_pair.toml" --out "$work/np3to2" "${sets[@]}" \
+  # (Split by cost, --balance cost: the parts change, the results must not.)
+  "${mpi[@]}" -np 2 "$shard" run "$cases/glass_rod_pair.toml" --out "$work/np3to2" "${sets[@]}" --balance cost \
       --restart "$work/np3to2/checkpoints/t_000001.000000us.h5" || no "2-rank restart"
   "$shard" run "$cases/glass_rod_pair.toml" --out "$work/serial_re" "${sets[@]}" \
       --restart "$work/serial_re/checkpoints/t_000001.000000us.h5" || no "serial restart"

@@ -11,10 +11,12 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "shard/parallel/decomposition.hpp"
 #include "shard/parallel/gather.hpp"
 #include "shard/particles/field_registry.hpp"
 #include "shard/scene/case_parser.hpp"
@@ -42,8 +44,9 @@ struct Outcome {
   parallel::DomainStats domain;
 };
 
-Outcome run(const Case& c, const Communicator& comm) {
+Outcome run(const Case& c, const Communicator& comm, parallel::Balance balance = parallel::Balance::count) {
   Simulation sim(c, comm);
+  sim.set_balance(balance);
   for (int k = 0; k < kSteps; ++k) sim.advance();
   Outcome o;
   o.sums = sim.sums();
@@ -63,11 +66,11 @@ Case scene(const std::string& toml) {
 }
 
 /// Run serially (rank 0) and on every rank; compare on rank 0. Returns the serial outcome.
-Outcome expect_rank_independent(const Case& c) {
+Outcome expect_rank_independent(const Case& c, parallel::Balance balance = parallel::Balance::count) {
   const Communicator world = Communicator::world();
   Outcome serial;
   if (world.is_root()) serial = run(c, Communicator{});
-  const Outcome par = run(c, world);
+  const Outcome par = run(c, world, balance);
   const std::vector<std::size_t> owned = world.all_gather(std::vector<std::size_t>{par.domain.owned});
   if (!world.is_root()) return serial;
   const ParticleStore& a = serial.state;
@@ -113,6 +116,7 @@ Outcome expect_rank_independent(const Case& c) {
     EXPECT_GT(par.domain.rebalances, 0u);
     EXPECT_LT(par.domain.owned, a.n_owned);
     EXPECT_GT(par.domain.halo_rows, 0u);
+    if (balance != parallel::Balance::count) return serial;
     // Balance by count (decomposition.hpp): each bisection level misses its target by at most
     // one lattice column (every scene here has at most 20 particles across), and a rank sits
     // below at most two levels (P <= 4), so the ranks differ by at most 4 columns.
@@ -172,6 +176,85 @@ at = ["1 mm", "0 mm"]
 body = "target"
 )"));
   if (Communicator::world().is_root()) EXPECT_GT(s.sums.max_D, 0.0);
+}
+
+// Balanced by cost (parallel/particle_cost.hpp) instead of count: the parts change, the
+// particles and fields must not. A thin glass rod into a thicker one: unequal cross-sections
+// and free surfaces, so the costs per column differ along the axis.
+TEST(RankIndependence, AxisymmetricRodOnThickTargetBalancedByCost) {
+  const Case c = scene(R"(
+[scene]
+geometry = "axisymmetric"
+spacing  = "0.25 mm"
+end_time = "1 us"
+[[body]]
+name = "impactor"
+material = "soda-lime-glass"
+x = ["-10 mm", "-2 mm"]
+y = ["0 mm", "1 mm"]
+velocity = ["500 m/s", "0 m/s"]
+[[body]]
+name = "target"
+material = "soda-lime-glass"
+x = ["-2 mm", "10 mm"]
+y = ["0 mm", "2.5 mm"]
+)");
+  expect_rank_independent(c, parallel::Balance::cost);
+  // The parts did change: some rank owns a different number of particles than by count.
+  const Communicator world = Communicator::world();
+  if (world.size() == 1) return;
+  const auto owned = [&](parallel::Balance b) {
+    return world.all_gather(std::vector<std::size_t>{run(c, world, b).domain.owned});
+  };
+  const std::vector<std::size_t> by_count = owned(parallel::Balance::count), by_cost = owned(parallel::Balance::cost);
+  if (world.is_root()) EXPECT_NE(by_count, by_cost) << "the costs did not move a cut";
+}
+
+// The weighted bisection against its exact answer: a 40 × 10 lattice of unit spacing
+// (x = i + 1/2, y = j + 1/2) whose first 10 columns weigh 3 and the others 1 (W = 600),
+// spread over the ranks in two different ways. On 2 ranks the cut must fall after column 9
+// (weight 300 on each side, where the count puts it after column 19); on any count, each
+// level misses its target by less than one column's weight, and the parts must not depend
+// on which rank held which point.
+TEST(Decomposition, WeightsMoveTheCutToTheirBalance) {
+  const Communicator world = Communicator::world();
+  const int K = world.size(), r = world.rank();
+  auto points = [&](bool strided, std::vector<double>& x, std::vector<double>& y, std::vector<std::int64_t>& w) {
+    for (int q = 0; q < 400; ++q) {
+      const bool mine = strided ? q % K == r : q * K / 400 == r;
+      if (!mine) continue;
+      const int i = q / 10, j = q % 10;
+      x.push_back(i + 0.5);
+      y.push_back(j + 0.5);
+      w.push_back(i < 10 ? 3 : 1);
+    }
+  };
+  std::vector<double> x1, y1, x2, y2;
+  std::vector<std::int64_t> w1, w2;
+  points(true, x1, y1, w1);
+  points(false, x2, y2, w2);
+  const auto a = parallel::Decomposition::bisect(world, x1.data(), y1.data(), x1.size(), w1.data());
+  const auto b = parallel::Decomposition::bisect(world, x2.data(), y2.data(), x2.size(), w2.data());
+  const auto by_count = parallel::Decomposition::bisect(world, x1.data(), y1.data(), x1.size());
+  std::vector<std::int64_t> weight(static_cast<std::size_t>(K), 0), count(static_cast<std::size_t>(K), 0);
+  std::size_t disagree = 0, moved = 0;
+  for (int q = 0; q < 400; ++q) {
+    const int i = q / 10, j = q % 10;
+    const int ra = a.rank_of(i + 0.5, j + 0.5);
+    disagree += ra != b.rank_of(i + 0.5, j + 0.5);
+    moved += ra != by_count.rank_of(i + 0.5, j + 0.5);
+    weight[static_cast<std::size_t>(ra)] += i < 10 ? 3 : 1;
+    ++count[static_cast<std::size_t>(ra)];
+  }
+  EXPECT_EQ(disagree, 0u) << "the parts depend on which rank held the points";
+  if (K == 1) return;
+  EXPECT_GT(moved, 0u) << "the weights did not change the split";
+  if (K == 2) {
+    EXPECT_EQ(weight[0], 300);
+    EXPECT_EQ(count[0], 100);
+  }
+  // A rank sits below at most two levels (K <= 4); a column weighs at most 30.
+  for (int k = 0; k < K; ++k) EXPECT_LE(std::abs(weight[static_cast<std::size_t>(k)] * K - 600), 2 * 30 * K) << "rank " << k;
 }
 
 // Rigid walls: an aluminium block at 1 km/s onto a no-slip wall, sliding on a free-slip

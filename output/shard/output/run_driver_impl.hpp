@@ -312,6 +312,7 @@ RunResult run_to_end_impl(Sim& sim, const RunOptions& opt) {
         t.rebalance_bytes = static_cast<double>(d.migration.bytes + d.halo_build.bytes);
         t.rebalance_seconds = d.rebalance_seconds;
         t.contact_seconds = d.contact.seconds;
+        t.cost = static_cast<double>(d.weight);
         sum.rank_traffic = comm.gather(std::vector<RankTraffic>{t});
       }
     sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -156,7 +156,8 @@ std::string summary_json(const RunSummary& r) {
            ", \"halo_seconds_per_step\": " + num(t.halo_seconds / steps) +
            ", \"rebalance_bytes_per_step\": " + num(t.rebalance_bytes / steps) +
            ", \"rebalance_seconds_per_step\": " + num(t.rebalance_seconds / steps) +
-           ", \"contact_seconds_per_step\": " + num(t.contact_seconds / steps) + "}";
+           ", \"contact_seconds_per_step\": " + num(t.contact_seconds / steps) +
+           ", \"cost\": " + num(t.cost) + "}";
     }
     s += "\n  ]";
   }

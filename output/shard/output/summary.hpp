@@ -72,6 +72,7 @@ struct RankTraffic {
   double halo_bytes = 0, halo_seconds = 0;           // state and gradient refreshes
   double rebalance_bytes = 0, rebalance_seconds = 0; // migration and halo choice
   double contact_seconds = 0;                        // the constraint's gathers
+  double cost = 0;  // summed particle costs at the last rebalance (parallel/particle_cost.hpp)
 };
 
 struct RunSummary {

@@ -8,7 +8,7 @@
 namespace shard::parallel {
 
 Decomposition Decomposition::bisect(const Communicator& comm, const double* x, const double* y,
-                                    std::size_t n) {
+                                    std::size_t n, const std::int64_t* w) {
   Decomposition d;
   d.ranks_ = comm.size();
   d.nodes_.push_back(Node{0, comm.size(), 0, 0, -1, -1});
@@ -23,7 +23,7 @@ Decomposition Decomposition::bisect(const Communicator& comm, const double* x, c
     const std::size_t G = active.size();
     std::vector<int> slot(d.nodes_.size(), -1);
     for (std::size_t g = 0; g < G; ++g) slot[static_cast<std::size_t>(active[g])] = static_cast<int>(g);
-    // Bounding boxes and counts of the groups.
+    // Bounding boxes and total weights (counts) of the groups.
     std::vector<double> lo(2 * G, kInf), hi(2 * G, -kInf);
     std::vector<std::int64_t> count(G, 0);
     for (std::size_t k = 0; k < n; ++k) {
@@ -34,7 +34,7 @@ Decomposition Decomposition::bisect(const Communicator& comm, const double* x, c
       lo[2 * gi + 1] = std::fmin(lo[2 * gi + 1], y[k]);
       hi[2 * gi] = std::fmax(hi[2 * gi], x[k]);
       hi[2 * gi + 1] = std::fmax(hi[2 * gi + 1], y[k]);
-      ++count[gi];
+      count[gi] += w ? w[k] : 1;
     }
     comm.min_in_place(lo);
     comm.max_in_place(hi);
@@ -51,7 +51,7 @@ Decomposition Decomposition::bisect(const Communicator& comm, const double* x, c
       target[g] = static_cast<std::int64_t>(std::llround(static_cast<double>(count[g]) * (mid - nd.r0) /
                                                           static_cast<double>(nd.r1 - nd.r0)));
     }
-    // Bisection: the smallest cut c in [a, b] with count(coordinate < c) >= target; b is
+    // Bisection: the smallest cut c in [a, b] with weight(coordinate < c) >= target; b is
     // always such a cut once nudged past the largest coordinate.
     for (std::size_t g = 0; g < G; ++g) b[g] = std::nextafter(b[g], kInf);
     for (int it = 0; it < 60; ++it) {
@@ -63,7 +63,7 @@ Decomposition Decomposition::bisect(const Communicator& comm, const double* x, c
         if (g < 0) continue;
         const auto gi = static_cast<std::size_t>(g);
         const double v = d.nodes_[static_cast<std::size_t>(active[gi])].axis == 0 ? x[k] : y[k];
-        if (v < c[gi]) ++below[gi];
+        if (v < c[gi]) below[gi] += w ? w[k] : 1;
       }
       comm.sum_in_place(below);
       bool moved = false;

@@ -26,10 +26,22 @@ void Domain::distribute(ParticleStore& s) {
   owned_ = s.n_owned;
 }
 
-void Domain::rebalance(ParticleStore& s, double range) {
+void Domain::rebalance(ParticleStore& s, double range, const std::vector<std::int64_t>* costs) {
   const auto t0 = std::chrono::steady_clock::now();
   s.clear_halo();
-  const Decomposition d = Decomposition::bisect(comm_, s.x.data(), s.y.data(), s.n_owned);
+  // Collective below: every rank passes costs, or none does (one per owned row).
+  const bool have_costs = costs != nullptr;
+  const bool weighted = have_costs && balance_ == Balance::cost;
+  const Decomposition d =
+      Decomposition::bisect(comm_, s.x.data(), s.y.data(), s.n_owned, weighted ? costs->data() : nullptr);
+  // Each rank's cost in the new split (what the balance reached), before the particles move.
+  weight_ = 0;
+  if (have_costs) {
+    std::vector<std::int64_t> part(static_cast<std::size_t>(comm_.size()), 0);
+    for (std::size_t k = 0; k < s.n_owned; ++k) part[static_cast<std::size_t>(d.rank_of(s.x[k], s.y[k]))] += (*costs)[k];
+    comm_.sum_in_place(part);
+    weight_ = part[static_cast<std::size_t>(comm_.rank())];
+  }
   migrate(comm_, d, s, &migration_);
   halo_.build(comm_, s, range);
   owned_ = s.n_owned;
@@ -60,6 +72,7 @@ DomainStats Domain::stats() const {
   st.halo_rows = halo_.rows();
   st.halo_sent = halo_.sent_rows();
   st.rebalances = rebalances_;
+  st.weight = weight_;
   st.state = halo_.state_traffic();
   st.gradients = halo_.gradient_traffic();
   st.halo_build = halo_.build_traffic();

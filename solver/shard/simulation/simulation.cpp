@@ -12,6 +12,7 @@
 #include "shard/kernels/kernel.hpp"
 #include "shard/parallel/contact_gap_ranks.hpp"
 #include "shard/parallel/gather.hpp"
+#include "shard/parallel/particle_cost.hpp"
 #include "shard/simulation/neighbour_schedule.hpp"
 #include "shard/simulation/reach.hpp"
 #include "shard/simulation/scene_builder.hpp"
@@ -81,6 +82,10 @@ const std::vector<BodyInfo>& Simulation::local_bodies() const { return impl_->lo
 
 parallel::DomainStats Simulation::domain_stats() const {
   return impl_->domain ? impl_->domain->stats() : parallel::DomainStats{};
+}
+
+void Simulation::set_balance(parallel::Balance b) {
+  if (impl_->domain) impl_->domain->set_balance(b);
 }
 
 namespace {
@@ -217,7 +222,12 @@ void Simulation::advance(double max_dt) {
     const double skin = im.schedule.skin_for(dt_bound, vmax);
     const double cutoff = im.kernel.support() * (1.0 + 1e-9) + skin;
     if (dom) {  // new parts, migration and halo at the lists' range (parallel/domain.hpp)
-      dom->rebalance(s, cutoff);
+      // Each particle's cost from the lists being replaced (none before the first build,
+      // which every rank makes at the same step, so all ranks pass costs or none).
+      const std::vector<std::int32_t>& listed = im.stage.neighbours().count;
+      std::vector<std::int64_t> costs(s.n_owned);
+      for (std::size_t k = 0; k < s.n_owned; ++k) costs[k] = parallel::particle_cost(k < listed.size() ? listed[k] : 0);
+      dom->rebalance(s, cutoff, im.schedule.builds() > 0 ? &costs : nullptr);
       find_local_bodies(s, bodies_, im.local_bodies);
     }
     im.stage.rebuild(s, time_, cutoff);

@@ -133,6 +133,9 @@ class Simulation {
   const std::vector<BodyInfo>& local_bodies() const;
   /// Per-rank halo sizes and traffic (zeros on one rank).
   parallel::DomainStats domain_stats() const;
+  /// What the ranks' parts balance (parallel/domain.hpp; default: the particle count).
+  /// Only where particles live depends on it, never the results.
+  void set_balance(parallel::Balance b);
 
  private:
   struct Impl;
