@@ -27,10 +27,7 @@ ParticleStore gather_by_id(const Communicator& comm, const ParticleStore& s,
   out.resize_owned(0);
   for (std::size_t q = 0; q + L <= all.size(); q += L) append_record(out, &all[q]);
   out.n_owned = out.x.size();
-  std::vector<std::size_t> order(out.n_owned);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out.id[a] < out.id[b]; });
-  keep_rows(out, order);
+  sort_by_id(out);
   return out;
 }
 

@@ -2,7 +2,6 @@
 #include "shard/parallel/id_blocks.hpp"
 
 #include <algorithm>
-#include <numeric>
 #include <stdexcept>
 #include <vector>
 
@@ -42,10 +41,7 @@ IdBlock id_block(const Communicator& comm, const ParticleStore& s) {
   for (const std::vector<double>& from : got)
     for (std::size_t q = 0; q + L <= from.size(); q += L) append_record(b, &from[q]);
   b.n_owned = b.x.size();
-  std::vector<std::size_t> order(b.n_owned);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return b.id[p] < b.id[q]; });
-  keep_rows(b, order);
+  sort_by_id(b);
   // Every id once: the block is then exactly offset, offset + 1, …
   bool holes = b.n_owned != static_cast<std::size_t>(counts[static_cast<std::size_t>(comm.rank())]);
   for (std::size_t q = 0; q < b.n_owned && !holes; ++q)

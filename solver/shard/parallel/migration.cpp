@@ -64,7 +64,10 @@ void migrate(const Communicator& comm, const Decomposition& d, ParticleStore& s,
   for (const std::vector<double>& from : got)
     for (std::size_t q = 0; q + L <= from.size(); q += L) append_record(s, &from[q]);
   s.n_owned = s.x.size();
-  // Owned rows in id order (bodies contiguous, the serial order within a rank).
+  sort_by_id(s);  // bodies contiguous, the serial order within a rank
+}
+
+void sort_by_id(ParticleStore& s) {
   std::vector<std::size_t> order(s.n_owned);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });

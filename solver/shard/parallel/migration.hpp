@@ -15,6 +15,8 @@ void migrate(const Communicator& comm, const Decomposition& d, ParticleStore& s,
 
 /// Keep only the owned rows `keep` (indices, in the order given) of `s`; drops the halo rows.
 void keep_rows(ParticleStore& s, const std::vector<std::size_t>& keep);
+/// Put the owned rows of `s` in id order (ids are unique); drops the halo rows.
+void sort_by_id(ParticleStore& s);
 
 /// Rows of `s` packed as records of doubles (carried store fields, then body and id) and
 /// appended back; the record length is record_doubles(s).
