@@ -48,6 +48,7 @@ assert a == b, [k for k in a if a.get(k) != b.get(k)]
 PY
   grep -q '"ranks": 3' "$work/np3/summary.json" || no "summary.json does not say 3 ranks"
   [ "$(grep -c '"halo_bytes_per_step"' "$work/np3/summary.json")" -eq 3 ] || no "summary.json lacks the per-rank traffic"
+  [ "$(grep -c '"cost": [1-9]' "$work/np3/summary.json")" -eq 3 ] || no "summary.json lacks the per-rank cost"
   ls "$work/np3/particles/frame_00002_p0002.vtu" > /dev/null || no "no piece of rank 2"
   xvfb-run -a pvpython "$here/compare_frames.py" "$work/serial" "$work/np3" || no "frames differ"
   # Restart: the 3-rank checkpoint at 1 us on 2 ranks, and the serial checkpoint serially.
@@ -106,7 +107,9 @@ sigterm)
   # SIGTERM to the ranks themselves, as a batch system's signal to a job's processes does.
   # (Sent to mpirun, Open MPI forwards it and SIGKILLs the ranks 1 s later
   # (odls_base_sigkill_timeout), which on a loaded machine can come before the checkpoint.)
-  pkill -TERM -P "$pid" -x shard || kill -TERM "$pid"
+  # ($pid is timeout's; the ranks are the children of its mpirun.)
+  launcher=$(pgrep -P "$pid" -x mpirun || echo "$pid")
+  pkill -TERM -P "$launcher" -x shard || kill -TERM "$pid"
   wait "$pid"
   grep -q '"status": "interrupted"' "$work/run/summary.json" 2>/dev/null || no "summary status is not interrupted"
   ls "$work"/run/checkpoints/t_*.h5 >/dev/null 2>&1 || no "no checkpoint at the interruption"
