@@ -3,8 +3,12 @@
 #  matches_serial  3 ranks vs the serial run of the coarse glass-rod pair: history.csv, the
 #                  probe CSVs and the checkpoints' particle data identical, summary.json equal
 #                  but for wall time, rate, "ranks" and "parallel" (per-rank traffic); every frame (.pvtu) equal through
-#                  postprocess/shard_run.py; then the 3-rank checkpoint at 1 us restarted on 2
-#                  ranks equals the serial restart (checkpoint, history) and the uninterrupted run.
+#                  postprocess/shard_run.py; the checkpoints (written collectively by the 3 ranks
+#                  with parallel HDF5) equal the serial ones as whole files (every dataset and
+#                  attribute but the case text, which names the run directory); then the
+#                  3-rank checkpoint at 1 us restarted on 2 ranks (split by cost, --balance
+#                  cost) and on 1 equals the serial restart (checkpoint, history) and the
+#                  uninterrupted run.
 #  bad_input       a bad case on 2 ranks: exit 2, one stderr line (rank 0's), nothing written.
 #  one_rank_fails  a numerical failure on one rank of 2 (data/one_rank_fails.toml): exit 3 for
 #                  the job, the serial run's one-line diagnosis, status "failed", the last good
@@ -31,6 +35,8 @@ matches_serial)
   done
   for ck in t_000001.000000us.h5 t_000002.000000us.h5; do
     h5diff "$work/serial/checkpoints/$ck" "$work/np3/checkpoints/$ck" /particles /particles || no "checkpoint $ck differs"
+    # Every dataset and attribute; /case_toml names the run's own directory, so it differs.
+    h5diff --exclude-path /case_toml "$work/serial/checkpoints/$ck" "$work/np3/checkpoints/$ck" || no "checkpoint $ck: the files differ"
   done
   /usr/bin/python3 - "$work/serial/summary.json" "$work/np3/summary.json" <<'PY' || no "summary.json differs"
 import json, sys
@@ -42,11 +48,13 @@ assert a == b, [k for k in a if a.get(k) != b.get(k)]
 PY
   grep -q '"ranks": 3' "$work/np3/summary.json" || no "summary.json does not say 3 ranks"
   [ "$(grep -c '"halo_bytes_per_step"' "$work/np3/summary.json")" -eq 3 ] || no "summary.json lacks the per-rank traffic"
+  [ "$(grep -c '"cost": [1-9]' "$work/np3/summary.json")" -eq 3 ] || no "summary.json lacks the per-rank cost"
   ls "$work/np3/particles/frame_00002_p0002.vtu" > /dev/null || no "no piece of rank 2"
   xvfb-run -a pvpython "$here/compare_frames.py" "$work/serial" "$work/np3" || no "frames differ"
   # Restart: the 3-rank checkpoint at 1 us on 2 ranks, and the serial checkpoint serially.
   cp -r "$work/np3" "$work/np3to2"; cp -r "$work/serial" "$work/serial_re"
-  "${mpi[@]}" -np 2 "$shard" run "$cases/glass_rod_pair.toml" --out "$work/np3to2" "${sets[@]}" \
+  # (Split by cost, --balance cost: the parts change, the results must not.)
+  "${mpi[@]}" -np 2 "$shard" run "$cases/glass_rod_pair.toml" --out "$work/np3to2" "${sets[@]}" --balance cost \
       --restart "$work/np3to2/checkpoints/t_000001.000000us.h5" || no "2-rank restart"
   "$shard" run "$cases/glass_rod_pair.toml" --out "$work/serial_re" "${sets[@]}" \
       --restart "$work/serial_re/checkpoints/t_000001.000000us.h5" || no "serial restart"
@@ -55,6 +63,13 @@ PY
   h5diff "$work/serial/checkpoints/t_000002.000000us.h5" "$work/np3to2/checkpoints/t_000002.000000us.h5" \
       /particles /particles || no "3 -> 2 rank restart differs from the uninterrupted run"
   cmp "$work/serial_re/history.csv" "$work/np3to2/history.csv" || no "restarted history.csv differs"
+  # The 3-rank checkpoint restarted on one process (no mpirun).
+  cp -r "$work/np3" "$work/np3to1"
+  "$shard" run "$cases/glass_rod_pair.toml" --out "$work/np3to1" "${sets[@]}" \
+      --restart "$work/np3to1/checkpoints/t_000001.000000us.h5" || no "serial restart of the 3-rank checkpoint"
+  h5diff "$work/serial/checkpoints/t_000002.000000us.h5" "$work/np3to1/checkpoints/t_000002.000000us.h5" \
+      /particles /particles || no "3 -> 1 rank restart differs from the uninterrupted run"
+  cmp "$work/serial_re/history.csv" "$work/np3to1/history.csv" || no "3 -> 1 rank restarted history.csv differs"
   ;;
 bad_input)
   err=$("${mpi[@]}" -np 2 "$shard" run "$cases/../tests/cli/data/bad_wrong_dimension.toml" --out "$work/bad" 2>&1 >/dev/null)
@@ -92,7 +107,9 @@ sigterm)
   # SIGTERM to the ranks themselves, as a batch system's signal to a job's processes does.
   # (Sent to mpirun, Open MPI forwards it and SIGKILLs the ranks 1 s later
   # (odls_base_sigkill_timeout), which on a loaded machine can come before the checkpoint.)
-  pkill -TERM -P "$pid" -x shard || kill -TERM "$pid"
+  # ($pid is timeout's; the ranks are the children of its mpirun.)
+  launcher=$(pgrep -P "$pid" -x mpirun || echo "$pid")
+  pkill -TERM -P "$launcher" -x shard || kill -TERM "$pid"
   wait "$pid"
   grep -q '"status": "interrupted"' "$work/run/summary.json" 2>/dev/null || no "summary status is not interrupted"
   ls "$work"/run/checkpoints/t_*.h5 >/dev/null 2>&1 || no "no checkpoint at the interruption"
