@@ -24,14 +24,16 @@ using namespace shard::testing;
 /// A scene with everything the passes branch on: two bodies in contact (sliding rule, the
 /// inter-body interface: frictionless, with body-slot normals), a free-slip wall (frictionless,
 /// plane-slot normals) and a symmetry plane (images, corners), random velocities and
-/// stresses, and failed particles (no-tension rule).
-BuiltScene busy_scene(Geometry g, Reconstruction recon, double artificial = 0.0) {
+/// stresses, and failed particles (no-tension rule). `one_material`: both bodies of one
+/// material, so the partner pass (gradient_pass.cpp) also reaches across the body contact,
+/// not only across the free-slip wall.
+BuiltScene busy_scene(Geometry g, Reconstruction recon, double artificial = 0.0, bool one_material = false) {
   const double dx = 1e-4;
   Case c = base_case(g, dx, 1e-6, {elastic_material("a"), elastic_material("b")});
   c.numerics.reconstruction = recon;
   c.numerics.artificial_stress = artificial;
   c.bodies.push_back(rectangle("left", "a", -12 * dx, 0, 0, 10 * dx, Vec2(50, 0)));
-  c.bodies.push_back(rectangle("right", "b", 0, 9 * dx, 0, 10 * dx));
+  c.bodies.push_back(rectangle("right", one_material ? "a" : "b", 0, 9 * dx, 0, 10 * dx));
   if (g == Geometry::planar) c.walls.push_back(wall(Vec2(0, 1), Vec2(0, 0), true, false));
   c.walls.push_back(wall(Vec2(0, -1), Vec2(0, 10 * dx), true, true));
   BuiltScene b = build(c);
@@ -71,11 +73,15 @@ struct Variant {
   Geometry g;
   Reconstruction recon;
   double artificial;
+  bool one_material = false;
 };
 const Variant kVariants[] = {{Geometry::planar, Reconstruction::muscl, 0.0},
                              {Geometry::planar, Reconstruction::first_order, 0.0},
                              {Geometry::planar, Reconstruction::muscl, 0.3},
-                             {Geometry::axisymmetric, Reconstruction::muscl, 0.0}};
+                             {Geometry::axisymmetric, Reconstruction::muscl, 0.0},
+                             {Geometry::planar, Reconstruction::muscl, 0.0, true},
+                             {Geometry::planar, Reconstruction::first_order, 0.0, true},
+                             {Geometry::axisymmetric, Reconstruction::muscl, 0.0, true}};
 
 // The busy scene exercises the frictionless contacts (frictionless_contact.hpp) with both
 // kinds of interface normal: rows next to the other body have a body-slot colour gradient,
@@ -108,9 +114,37 @@ TEST(PairPasses, TheBusySceneHasBothKindsOfInterfaceNormal) {
   EXPECT_GT(plane, 20);
 }
 
+// The partner pass (gradient_pass.cpp) revisits only the rows with a sliding neighbour: with
+// the bodies of one material and a free-slip wall, those rows' gradients change (their
+// stencils now reach across the contact), every other row's are the same bits as without it.
+TEST(PairPasses, ThePartnerPassRevisitsOnlyTheRowsAtContacts) {
+  BuiltScene b = busy_scene(Geometry::planar, Reconstruction::muscl, 0.0, true);
+  const double h = b.c.numerics.h_over_spacing * b.c.scene.spacing;
+  const Kernel kernel(b.c.numerics.kernel, h);
+  InteractionOptions without = interaction_options(b.c);
+  ASSERT_FALSE(without.body_material.empty());
+  without.body_material.clear();
+  RateStage with_pass(interaction_options(b.c), kernel, b.c.scene.geometry, b.c.walls);
+  RateStage no_pass(without, kernel, b.c.scene.geometry, b.c.walls);
+  Rates r1, r2;
+  with_pass.rebuild(b.s, 0.0, kernel.support() * 1.1);
+  with_pass.evaluate(b.s, 0.0, r1);
+  no_pass.rebuild(b.s, 0.0, kernel.support() * 1.1);
+  no_pass.evaluate(b.s, 0.0, r2);
+  const PairInputs &t1 = with_pass.inputs(), &t2 = no_pass.inputs();
+  int changed = 0;
+  for (std::size_t k = 0; k < t1.n_owned; ++k) {
+    bool same = true;
+    for (int f = 0; f < PairInputs::kFieldGrads; ++f) same = same && t1.rows[k].g[f] == t2.rows[k].g[f];
+    if (!t1.foreign[k]) EXPECT_TRUE(same) << k;
+    changed += same ? 0 : 1;
+  }
+  EXPECT_GT(changed, 40);
+}
+
 TEST(PairPasses, SimdAgreesWithTheScalarReferenceBitwise) {
   for (const Variant& v : kVariants) {
-    BuiltScene b = busy_scene(v.g, v.recon, v.artificial);
+    BuiltScene b = busy_scene(v.g, v.recon, v.artificial, v.one_material);
     const Rates simd = evaluate(b, PassWidth::simd);
     const Rates scalar = evaluate(b, PassWidth::scalar);
     expect_same_rates(simd, scalar);
@@ -120,7 +154,7 @@ TEST(PairPasses, SimdAgreesWithTheScalarReferenceBitwise) {
 TEST(PairPasses, OneAndTwoThreadsGiveTheSameBits) {
   const int before = omp_get_max_threads();
   for (const Variant& v : kVariants) {
-    BuiltScene b = busy_scene(v.g, v.recon, v.artificial);
+    BuiltScene b = busy_scene(v.g, v.recon, v.artificial, v.one_material);
     omp_set_num_threads(1);
     const Rates one = evaluate(b);
     omp_set_num_threads(2);
@@ -171,14 +205,22 @@ TEST(PairPasses, AListTooLongToCompactGivesTheSameBits) {
 // of halo rows near the walls included). Its rates must equal the whole scene's.
 TEST(PairPasses, HaloCopiesGiveTheWholeSceneRates) {
   for (const Variant& v : kVariants) {
-    BuiltScene whole = busy_scene(v.g, v.recon, v.artificial);
+    BuiltScene whole = busy_scene(v.g, v.recon, v.artificial, v.one_material);
     const double h = whole.c.numerics.h_over_spacing * whole.c.scene.spacing;
     const Kernel kernel(whole.c.numerics.kernel, h);
     const double cutoff = kernel.support() * 1.1;
     RateStage full(interaction_options(whole.c), kernel, whole.c.scene.geometry, whole.c.walls);
     full.rebuild(whole.s, 0.0, cutoff);
+    // What an exchange would bring at each call of the hook: the whole scene's gradients of
+    // the halo rows as they are then (after the gradient pass; after the partner pass).
+    struct Snapshot {
+      std::vector<PairRow> rows;
+      std::vector<double> plane_colour;
+    };
+    std::vector<Snapshot> at_call;
     Rates all;
-    full.evaluate(whole.s, 0.0, all);
+    full.evaluate(whole.s, 0.0, all, [&](PairInputs& t) { at_call.push_back({t.rows, t.plane_colour}); });
+    ASSERT_EQ(at_call.size(), interaction_options(whole.c).body_material.empty() ? 1u : 2u);
 
     // Domain: owned = the left body, halo = the right body (their global ids kept).
     const ParticleStore& S = whole.s;
@@ -197,17 +239,21 @@ TEST(PairPasses, HaloCopiesGiveTheWholeSceneRates) {
     RateStage part(interaction_options(whole.c), kernel, whole.c.scene.geometry, whole.c.walls);
     part.rebuild(dom, 0.0, cutoff);
     // The owner's gradients of the halo rows, as an exchange would bring them (the corrected
-    // gradients and both colour gradients of the frictionless contacts).
+    // gradients and both colour gradients of the frictionless contacts), at each call.
+    std::size_t call = 0;
     auto halo_gradients = [&](PairInputs& t) {
+      ASSERT_LT(call, at_call.size());
+      const Snapshot& from = at_call[call++];
       for (std::size_t q = 0; q < halo_rows.size(); ++q) {
         for (std::size_t f = 0; f < PairInputs::kGrads; ++f)
-          t.rows[dom.n_owned + q].g[f] = full.inputs().rows[halo_rows[q]].g[f];
+          t.rows[dom.n_owned + q].g[f] = from.rows[halo_rows[q]].g[f];
         for (std::size_t f = 0; f < 2; ++f)
-          t.plane_colour[2 * (dom.n_owned + q) + f] = full.inputs().plane_colour[2 * halo_rows[q] + f];
+          t.plane_colour[2 * (dom.n_owned + q) + f] = from.plane_colour[2 * halo_rows[q] + f];
       }
     };
     Rates mine;
     part.evaluate(dom, 0.0, mine, halo_gradients);
+    EXPECT_EQ(call, at_call.size());
     const std::vector<double> Rates::*fields[] = {&Rates::drho, &Rates::ax, &Rates::ay, &Rates::power,
                                                   &Rates::Lxx, &Rates::Lxy, &Rates::Lyx, &Rates::Lyy};
     for (auto f : fields)

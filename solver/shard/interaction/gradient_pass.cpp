@@ -2,6 +2,7 @@
 // "Higher order"): the gradient pass over the neighbour lists.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/LU>
 
@@ -16,18 +17,17 @@ namespace {
 // where M is near singular. A full interior neighbourhood gives M ≈ I (det ≈ 1); a corner
 // about 1/4. Below 0.05 the particle has too few neighbours for a meaningful gradient.
 template <int F>
-void finish(const double* m, PairInputs& t, std::size_t i) {
+void finish(const double* m, double* g, unsigned char& valid) {
   using G = PairInputs;
-  double* g = t.rows[i].g;
   Mat2 M;
   M << m[0], m[1], m[2], m[3];
   const double det = M.determinant();
   if (!(std::fabs(det) > 0.05)) {
     for (int k = 0; k < G::kFieldGrads; ++k) g[k] = 0.0;
-    t.grad_valid[i] = 0;
+    valid = 0;
     return;
   }
-  t.grad_valid[i] = 1;
+  valid = 1;
   const Mat2 Minv = M.inverse();
   auto grad = [&](int f) { return Vec2(Minv * Vec2(m[4 + 2 * f], m[5 + 2 * f])); };
   const Vec2 gvx = grad(0), gvy = grad(1);
@@ -44,7 +44,8 @@ void finish(const double* m, PairInputs& t, std::size_t i) {
 }
 
 // Colour = true: also the foreign colour gradients of every owned row (PairInputs::colour_x/y
-// and plane_colour), in a masked branch that only slots with a sliding partner take.
+// and plane_colour) and whether it has a sliding neighbour (PairInputs::foreign, the rows the
+// partner pass revisits), in a masked branch that only slots with a sliding partner take.
 template <int F, int W, bool Colour>
 void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, ActiveNeighbours& act) {
   using R = simd::Pack<W>;
@@ -63,6 +64,7 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
       R acc[K];
       for (R& v : acc) v = R(0.0);
       R cx(0.0), cy(0.0), px(0.0), py(0.0);  // foreign colour gradients: body and plane slots
+      R foreign(0.0);                         // 1 where a sliding neighbour is within the support
       const std::size_t base = nl.offset[blk] + static_cast<std::size_t>(q) * W;
       const std::int32_t* idx = &nl.index[base];
       std::uint8_t* out = act.usable ? &act.slot[base] : nullptr;  // active entries, lane by lane
@@ -92,15 +94,17 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
             cy = simd::select(body, cy + gy, cy);
             px = simd::select(plane, px + gx, px);
             py = simd::select(plane, py + gy, py);
+            foreign = simd::select(body || plane, R(1.0), foreign);
           }
         }
       }
       for (int l = 0; l < W && i0 + static_cast<std::size_t>(l) < no; ++l) {
         double m[K];
         for (int k = 0; k < K; ++k) m[k] = acc[k].lane(l);
-        finish<F>(m, t, i0 + static_cast<std::size_t>(l));
         const std::size_t i = i0 + static_cast<std::size_t>(l);
         double* g = t.rows[i].g;
+        finish<F>(m, g, t.grad_valid[i]);
+        t.foreign[i] = Colour && foreign.lane(l) > 0.0;
         g[PairInputs::colour_x] = Colour ? cx.lane(l) : 0.0;
         g[PairInputs::colour_y] = Colour ? cy.lane(l) : 0.0;
         t.plane_colour[2 * i] = Colour ? px.lane(l) : 0.0;
@@ -136,6 +140,87 @@ void gradient_pass_colour(PairInputs& t, const NeighbourList& nl, const Kernel& 
     gradient_pass_width<F, false>(t, nl, k, w, act);
 }
 
+// The partner pass (InteractionDriver::partner_gradients): the owned rows with a sliding
+// neighbour get their gradients again, now over their contact partners of one material as
+// well — their own images across a free-slip plane, and other bodies of their material (and
+// their images) — where the contact holds in compression (pair_kernel.hpp contact_holds), each
+// partner's velocity less the slip (slip_free_velocity, from the first-pass gradients of both
+// rows: this pass runs after the halo rows and images have theirs). Scalar, one row at a time
+// in its list's key order, into a buffer copied back afterwards, so no row reads a gradient of
+// this pass: the same bits for any width, thread count or split. A row with no partner keeps
+// its first-pass gradients.
+template <int F>
+void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, const std::vector<int>& material) {
+  using R = simd::Pack<1>;
+  using G = PairInputs;
+  constexpr int B = NeighbourList::kBlock;
+  constexpr int K = 4 + 2 * F;
+  std::vector<std::size_t> list;
+  for (std::size_t i = 0; i < t.n_owned; ++i)
+    if (t.foreign[i]) list.push_back(i);
+  std::vector<double> grads(list.size() * G::kFieldGrads);
+  std::vector<unsigned char> valid(list.size()), changed(list.size(), 0);
+  const R support2(kern.support() * kern.support());
+  const pair_gather::Reads reads{true, false, true};  // the state, the gradients, the colour
+  auto material_of = [&](R body) {
+    const double b = body.lane(0);
+    return b >= 0.0 && b < static_cast<double>(material.size()) ? material[static_cast<std::size_t>(b)] : -1;
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < list.size(); ++q) {
+    const std::size_t i = list[q];
+    const auto self = static_cast<std::int32_t>(i);
+    const PairParticle<R> a = pair_gather::rows<1>(t, &self, reads);
+    PairParticle<R> a_plane = a;  // a with its plane-slot colour gradient (own images)
+    a_plane.g[G::colour_x] = R(t.plane_colour[2 * i]);
+    a_plane.g[G::colour_y] = R(t.plane_colour[2 * i + 1]);
+    const int mat = material_of(a.body);
+    const std::size_t blk = i / B, lane = i % B;
+    const std::int32_t* idx = &nl.index[nl.offset[blk] + lane];
+    R acc[K];
+    for (R& v : acc) v = R(0.0);
+    bool any = false;
+    for (int s = 0; s < nl.slots[blk]; ++s, idx += B) {
+      PairParticle<R> b = pair_gather::rows<1>(t, idx, reads);
+      const R dx = b.bx + (b.px - a.px), dy = b.by + (b.py - a.py);  // pair_inputs.hpp
+      const R r2 = dx * dx + dy * dy;
+      if (!simd::any(r2 < support2)) continue;
+      const R r = simd::sqrt(r2);
+      if (!simd::any(gradient_partner(a, b))) {
+        const ColourSlots<R> cs = colour_slots(a, b);
+        const bool own_wall = simd::any(!cs.body && cs.plane);
+        if (!own_wall && !(simd::any(cs.body) && mat >= 0 && material_of(b.body) == mat)) continue;
+        const R nx = dx / r, ny = dy / r;
+        if (!simd::any(contact_holds(a, b, nx, ny))) continue;
+        if (own_wall) {
+          b.g[G::colour_x] = R(t.plane_colour[2 * static_cast<std::size_t>(*idx)]);
+          b.g[G::colour_y] = R(t.plane_colour[2 * static_cast<std::size_t>(*idx) + 1]);
+        }
+        R vx, vy;
+        slip_free_velocity(own_wall ? a_plane : a, b, dx, dy, nx, ny, vx, vy);
+        b.vx = vx;
+        b.vy = vy;
+        any = true;
+      }
+      const R wr = kern.abs_derivative(r) / r;
+      R c[K];
+      gradient_terms<F>(a, b, dx, dy, wr, c);
+      for (int k = 0; k < K; ++k) acc[k] = acc[k] + c[k];
+    }
+    if (!any) continue;
+    double m[K];
+    for (int k = 0; k < K; ++k) m[k] = acc[k].lane(0);
+    finish<F>(m, &grads[q * G::kFieldGrads], valid[q]);
+    changed[q] = 1;
+  }
+  for (std::size_t q = 0; q < list.size(); ++q) {
+    if (!changed[q]) continue;
+    const std::size_t i = list[q];
+    for (int k = 0; k < G::kFieldGrads; ++k) t.rows[i].g[k] = grads[q * G::kFieldGrads + static_cast<std::size_t>(k)];
+    t.grad_valid[i] = valid[q];
+  }
+}
+
 // Whether any pair can be a sliding contact: rows of more than one body (halo rows and
 // images included), or an image across a free-slip, tension-free plane.
 bool has_sliding_rows(const PairInputs& t) {
@@ -154,6 +239,19 @@ bool has_sliding_rows(const PairInputs& t) {
 bool InteractionDriver::needs_gradients(bool has_deviator) const {
   return opt_.reconstruction == Reconstruction::muscl ||
          (has_deviator && opt_.deviator_rate == DeviatorRate::gradient);
+}
+
+bool InteractionDriver::has_partner_pass() const { return !opt_.body_material.empty(); }
+
+bool InteractionDriver::partner_gradients(PairInputs& t, const NeighbourList& nl) const {
+  if (!has_partner_pass()) return false;
+  if (t.colour) {
+    if (needs_stress_gradients())
+      partner_pass<5>(t, nl, kernel_, opt_.body_material);
+    else
+      partner_pass<2>(t, nl, kernel_, opt_.body_material);
+  }
+  return true;
 }
 
 void InteractionDriver::gradients(PairInputs& t, const NeighbourList& nl, ActiveNeighbours& act) const {

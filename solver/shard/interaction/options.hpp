@@ -1,6 +1,8 @@
 #pragma once
 // The choices of the interaction sums (method.md §3): reconstruction, limiter, the
 // velocity gradient behind the deviator rate, the artificial stress.
+#include <vector>
+
 #include "shard/core/types.hpp"
 
 namespace shard {
@@ -19,6 +21,11 @@ struct InteractionOptions {
   double artificial_stress = 0.0;  // Gray–Monaghan ε (0 = off)
   double spacing = 0.0;            // Δ, for the artificial-stress ratio W(r)/W(Δ)
   DeviatorRate deviator_rate = DeviatorRate::gradient;
+  /// Material index of each body, given where a scene has contact partners of one material
+  /// (a free-slip wall, or two bodies of one material): the gradients then reach across those
+  /// contacts (InteractionDriver::partner_gradients). Empty: within a body and its symmetry
+  /// images only.
+  std::vector<int> body_material;
 };
 
 }  // namespace shard

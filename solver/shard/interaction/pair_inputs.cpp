@@ -18,6 +18,7 @@ void PairInputs::resize(std::size_t no, std::size_t nl, std::size_t nr) {
   const std::size_t n = (nr + B - 1) / B * B + B;  // padding, the last row the sentinel
   resize_with_headroom(rows, n);
   grad_valid.resize(no);
+  foreign.resize(no);
   resize_with_headroom(source, n);
   resize_with_headroom(transform, n);
   resize_with_headroom(plane_colour, 2 * n);
@@ -36,7 +37,7 @@ void PairInputs::resize(std::size_t no, std::size_t nl, std::size_t nr) {
 }
 
 std::size_t PairInputs::bytes() const {
-  return rows.capacity() * sizeof(PairRow) + grad_valid.capacity() + plane_colour.capacity() * sizeof(double) +
+  return rows.capacity() * sizeof(PairRow) + grad_valid.capacity() + foreign.capacity() + plane_colour.capacity() * sizeof(double) +
          (source.capacity() + transform.capacity()) * sizeof(std::int32_t);
 }
 

@@ -74,6 +74,7 @@ struct PairInputs {
 
   std::vector<PairRow> rows;
   std::vector<unsigned char> grad_valid;  // owned rows: the correction matrix was invertible
+  std::vector<unsigned char> foreign;     // owned rows: a sliding neighbour within the support
   /// Per row (x, y): the colour gradient over the images across free-slip, tension-free planes
   /// (see Grad), for the contacts of a body with its own images there. Owned rows from the
   /// gradient pass, images mapped from their source, halo rows from their owner — like g.

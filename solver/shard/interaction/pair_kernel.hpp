@@ -280,9 +280,12 @@ SHARD_INLINE PairRatesT<R> pair_rates(const PairParticle<R>& a, const PairPartic
   return o;
 }
 
-/// Whether neighbour b enters a's corrected gradients: within a body and its symmetry
-/// images only, so material interfaces stay sharp and a body on a contact wall sees what it
-/// would see facing its mirrored twin.
+/// Whether neighbour b enters a's corrected gradients in the first pass: within a body and
+/// its symmetry images, so material interfaces stay sharp. The partner pass
+/// (gradient_pass.cpp) adds the contact partners of one material (contact_holds,
+/// slip_free_velocity) — a body's own images across a free-slip plane and other bodies of its
+/// material alike, so a body on a free-slip wall still sees what it would see facing its
+/// mirrored twin.
 template <class R>
 SHARD_INLINE auto gradient_partner(const PairParticle<R>& a, const PairParticle<R>& b) {
   return a.body == b.body && b.flags - simd::select(b.flags >= R(4.0), R(4.0), R(0.0)) == R(0.0);
@@ -301,6 +304,40 @@ template <class R>
 SHARD_INLINE ColourSlots<R> colour_slots(const PairParticle<R>& a, const PairParticle<R>& b) {
   const R rule_b = b.flags - simd::select(b.flags >= R(4.0), R(4.0), R(0.0));
   return {a.body != b.body, rule_b == R(static_cast<double>(ContactRule::sliding))};
+}
+
+/// Whether the contact of a and b holds in compression at first order: the acoustic contact
+/// stress σn* = (Z_b σn_a + Z_a σn_b + Z_a Z_b (u_b − u_a))/(Z_a + Z_b) is not tensile.
+/// Symmetric in a and b (n → −n leaves σn and u_b − u_a as they are).
+template <class R>
+SHARD_INLINE auto contact_holds(const PairParticle<R>& a, const PairParticle<R>& b, R nx, R ny) {
+  const ContactStateT<R> l = kernel_detail::project(a, nx, ny), r = kernel_detail::project(b, nx, ny);
+  return !(b.Z * l.sn + a.Z * r.sn + a.Z * b.Z * (r.u - l.u) > R(0.0));
+}
+
+/// A contact partner's velocity as a's gradient stencil takes it (gradient_pass.cpp, the
+/// partner pass): b's velocity less the slip between the two sides,
+///     v_b − s T,   s = minmod(contact_slip, (v_b − v_a)·T)      (frictionless_contact.hpp),
+/// with the interface normal N from the rows' colour gradients as the pair pass takes it and
+/// the first-pass (one-sided) velocity gradients of both rows. A smooth field across the contact
+/// (a plane wave along a wall, a body against its mirror image) keeps all of b's velocity but
+/// an O(|d|²) part; two bodies sliding at V lose the jump V, so the slip does not enter a's
+/// velocity gradient (no shear rate, no friction through the deviator). s T does not depend on
+/// the sign of N.
+template <class R>
+SHARD_INLINE void slip_free_velocity(const PairParticle<R>& a, const PairParticle<R>& b, R dx, R dy, R nx, R ny,
+                                     R& vx, R& vy) {
+  using G = PairInputs;
+  R Nx, Ny;
+  frictionless::interface_normal(a.g[G::colour_x], a.g[G::colour_y], b.g[G::colour_x], b.g[G::colour_y], nx, ny,
+                                 Nx, Ny);
+  const R Tx = -Ny, Ty = Nx;
+  const R jump = (b.vx - a.vx) * Tx + (b.vy - a.vy) * Ty;
+  const R ga[4] = {a.g[G::vxx], a.g[G::vxy], a.g[G::vyx], a.g[G::vyy]};
+  const R gb[4] = {b.g[G::vxx], b.g[G::vxy], b.g[G::vyx], b.g[G::vyy]};
+  const R s = Minmod::limit(frictionless::contact_slip(a.vx, a.vy, b.vx, b.vy, ga, gb, dx, dy, Nx, Ny), jump);
+  vx = b.vx - s * Tx;
+  vy = b.vy - s * Ty;
 }
 
 /// Contributions of neighbour b to a's gradient sums (method.md §3): the correction matrix

@@ -71,12 +71,24 @@ class InteractionDriver {
 
   /// Kernel-gradient-corrected gradients (method.md §3) of the owned rows:
   /// ∇q_i = L_i^c Σ_j V_j (q_j − q_i) ∇_i W, L_i^c = [Σ_j V_j ∇_i W ⊗ x_ij]⁻¹, over
-  /// neighbours of the same body and its symmetry images. Where the correction matrix is near
+  /// neighbours of the same body and its symmetry images (partner_gradients adds the contact
+  /// partners of one material). Where the correction matrix is near
   /// singular (a particle with too few neighbours) the gradient is zero, i.e. that particle
   /// falls back to first order. Writes t.grad and t.grad_valid for rows [0, n_owned); images
   /// and halo rows get theirs afterwards (images.hpp, the halo exchange). Also writes the
   /// list's entries within the support to `active`, for the pair pass.
   void gradients(PairInputs& t, const NeighbourList& nl, ActiveNeighbours& active) const;
+
+  /// Whether the gradients take in contact partners of one material (InteractionOptions::
+  /// body_material): then every stage runs the partner pass, on every rank alike.
+  bool has_partner_pass() const;
+
+  /// The partner pass (gradient_pass.cpp), after gradients() and after the halo rows and
+  /// images have their gradients: the owned rows with a sliding neighbour get their gradients
+  /// again over their contact partners of one material too, each partner's velocity less the
+  /// slip. Returns has_partner_pass(): the halo rows and images must then take the owned
+  /// rows' gradients again.
+  bool partner_gradients(PairInputs& t, const NeighbourList& nl) const;
 
   /// The rates of the owned particles: the pair pass over `pairs` (the neighbour lists, or
   /// their active entries after a gradient pass), the corrected velocity gradient for the

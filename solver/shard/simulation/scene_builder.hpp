@@ -10,10 +10,24 @@
 
 namespace shard {
 
-/// The interaction options a case asks for (one place, for the solver and the tests).
+/// The interaction options a case asks for (one place, for the solver and the tests). Each
+/// body's material index is given where the scene has contact partners of one material — a
+/// free-slip, tension-free wall, or two bodies of one material — so that the gradients reach
+/// across those contacts (InteractionDriver::partner_gradients).
 inline InteractionOptions interaction_options(const Case& c) {
-  return {c.scene.geometry, c.numerics.reconstruction, c.numerics.limiter,
-          c.numerics.artificial_stress, c.scene.spacing, c.numerics.deviator_rate};
+  InteractionOptions o{c.scene.geometry, c.numerics.reconstruction, c.numerics.limiter,
+                       c.numerics.artificial_stress, c.scene.spacing, c.numerics.deviator_rate, {}};
+  std::vector<int> material;
+  bool partners = false;
+  for (const WallSpec& w : c.walls) partners = partners || (w.slip && !w.tension);
+  for (const BodySpec& b : c.bodies) {
+    int m = 0;
+    while (m < static_cast<int>(c.materials.size()) && c.materials[static_cast<std::size_t>(m)].name != b.material) ++m;
+    for (int other : material) partners = partners || other == m;
+    material.push_back(m);
+  }
+  if (partners) o.body_material = material;
+  return o;
 }
 
 /// One Material per body, in body order.

@@ -65,6 +65,10 @@ void RateStage::evaluate(const ParticleStore& s, double time, Rates& out, const 
     driver_.gradients(inputs_, list_, active_);
     if (halo) halo(inputs_);
     images_.fill_gradients(inputs_);
+    if (driver_.partner_gradients(inputs_, list_)) {  // the rows at contacts, again
+      if (halo) halo(inputs_);
+      images_.fill_gradients(inputs_);
+    }
     clock.lap(p.gradients);
     driver_.rates(s, inputs_, view(list_, active_), out);  // the pairs within the support
   } else {
