@@ -83,10 +83,7 @@ ParticleStore whole_scene(std::size_t n) {
 /// Rows `rows` of `s`, in that order.
 ParticleStore some_rows(const ParticleStore& s, const std::vector<std::size_t>& rows) {
   ParticleStore out;
-  out.has_deviator = s.has_deviator;
-  out.has_plastic = s.has_plastic;
-  out.has_damage = s.has_damage;
-  out.has_temperature = s.has_temperature;
+  out.carry_like(s);
   out.resize_owned(rows.size());
   for (const StoreField& f : kStoreFields)
     if (s.carries(f.carrier))
@@ -237,18 +234,4 @@ TEST(CollectiveCheckpoint, DecomposedRunWritesTheSerialFileAndRestartsFromIt) {
 }  // namespace
 }  // namespace shard
 
-// MPI around GoogleTest: only rank 0 reports; the exit status is the same on every rank.
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank != 0) {
-    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  int failed = RUN_ALL_TESTS() != 0 ? 1 : 0, any = 0;
-  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return any;
-}
+// main: tests/parallel/mpi_gtest_main.cpp

@@ -20,12 +20,9 @@ ParticleStore gather_by_id(const Communicator& comm, const ParticleStore& s,
   }
   const std::vector<double> all = comm.gather(mine, root);
   ParticleStore out;
-  out.has_deviator = s.has_deviator;
-  out.has_plastic = s.has_plastic;
-  out.has_damage = s.has_damage;
-  out.has_temperature = s.has_temperature;
+  out.carry_like(s);
   out.resize_owned(0);
-  for (std::size_t q = 0; q + L <= all.size(); q += L) append_record(out, &all[q]);
+  append_records(out, all);
   out.n_owned = out.x.size();
   sort_by_id(out);
   return out;
@@ -42,10 +39,7 @@ ParticleStore gather_fields_by_id(const Communicator& comm, const ParticleStore&
   }
   const std::vector<double> all = comm.gather(mine, root);
   ParticleStore out;
-  out.has_deviator = s.has_deviator;
-  out.has_plastic = s.has_plastic;
-  out.has_damage = s.has_damage;
-  out.has_temperature = s.has_temperature;
+  out.carry_like(s);
   const std::size_t n = all.size() / L;
   // Rows sorted by id (ids are unique): sort the row order, then fill.
   std::vector<std::size_t> order(n);

@@ -54,7 +54,7 @@ void Halo::build(const Communicator& comm, ParticleStore& s, double range) {
   const std::vector<std::vector<double>> got = comm.exchange(to, nullptr, &build_);
   recv_.assign(P, 0);
   for (std::size_t r = 0; r < P; ++r) {
-    for (std::size_t q = 0; q + L <= got[r].size(); q += L) append_record(s, &got[r][q]);
+    append_records(s, got[r]);
     recv_[r] = got[r].size() / std::max<std::size_t>(L, 1);
   }
   rows_ = s.n_halo();

@@ -18,7 +18,6 @@ IdBlock id_block(const Communicator& comm, const ParticleStore& s) {
   IdBlock out;
   out.total = static_cast<std::size_t>(first[P]);
   out.offset = static_cast<std::size_t>(first[static_cast<std::size_t>(comm.rank())]);
-  const std::size_t L = record_doubles(s);
   std::vector<std::vector<double>> to(P);
   bool bad_id = false;
   for (std::size_t k = 0; k < s.n_owned; ++k) {
@@ -33,13 +32,9 @@ IdBlock id_block(const Communicator& comm, const ParticleStore& s) {
   }
   const std::vector<std::vector<double>> got = comm.exchange(to);
   ParticleStore& b = out.rows;
-  b.has_deviator = s.has_deviator;
-  b.has_plastic = s.has_plastic;
-  b.has_damage = s.has_damage;
-  b.has_temperature = s.has_temperature;
+  b.carry_like(s);
   b.resize_owned(0);
-  for (const std::vector<double>& from : got)
-    for (std::size_t q = 0; q + L <= from.size(); q += L) append_record(b, &from[q]);
+  for (const std::vector<double>& from : got) append_records(b, from);
   b.n_owned = b.x.size();
   sort_by_id(b);
   // Every id once: the block is then exactly offset, offset + 1, …

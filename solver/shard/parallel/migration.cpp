@@ -29,6 +29,11 @@ void append_record(ParticleStore& s, const double* rec) {
   for (const IdentityField& f : kIdentityFields) (s.*(f.member)).push_back(static_cast<std::int32_t>(rec[q++]));
 }
 
+void append_records(ParticleStore& s, const std::vector<double>& buf) {
+  const std::size_t L = record_doubles(s);
+  for (std::size_t q = 0; q + L <= buf.size(); q += L) append_record(s, &buf[q]);
+}
+
 void keep_rows(ParticleStore& s, const std::vector<std::size_t>& keep) {
   for (const StoreField& f : kStoreFields) {
     if (!s.carries(f.carrier)) continue;
@@ -49,7 +54,6 @@ void keep_rows(ParticleStore& s, const std::vector<std::size_t>& keep) {
 void migrate(const Communicator& comm, const Decomposition& d, ParticleStore& s, TrafficCounter* traffic) {
   s.clear_halo();
   const auto P = static_cast<std::size_t>(comm.size());
-  const std::size_t L = record_doubles(s);
   std::vector<std::vector<double>> to(P);
   std::vector<std::size_t> stay;
   for (std::size_t k = 0; k < s.n_owned; ++k) {
@@ -61,8 +65,7 @@ void migrate(const Communicator& comm, const Decomposition& d, ParticleStore& s,
   }
   const std::vector<std::vector<double>> got = comm.exchange(to, nullptr, traffic);
   keep_rows(s, stay);
-  for (const std::vector<double>& from : got)
-    for (std::size_t q = 0; q + L <= from.size(); q += L) append_record(s, &from[q]);
+  for (const std::vector<double>& from : got) append_records(s, from);
   s.n_owned = s.x.size();
   sort_by_id(s);  // bodies contiguous, the serial order within a rank
 }

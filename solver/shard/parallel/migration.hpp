@@ -23,5 +23,7 @@ void sort_by_id(ParticleStore& s);
 std::size_t record_doubles(const ParticleStore& s);
 void pack_record(const ParticleStore& s, std::size_t k, std::vector<double>& out);
 void append_record(ParticleStore& s, const double* rec);
+/// Append every whole record of `buf` (records of record_doubles(s)) as owned-array rows.
+void append_records(ParticleStore& s, const std::vector<double>& buf);
 
 }  // namespace shard::parallel

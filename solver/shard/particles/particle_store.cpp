@@ -36,10 +36,7 @@ std::size_t ParticleStore::add_halo(const ParticleStore& from, std::size_t k) {
 }
 
 void ParticleStore::copy_owned_from(const ParticleStore& src) {
-  has_deviator = src.has_deviator;
-  has_plastic = src.has_plastic;
-  has_damage = src.has_damage;
-  has_temperature = src.has_temperature;
+  carry_like(src);
   n_owned = src.n_owned;
   const auto n = static_cast<std::ptrdiff_t>(src.n_owned);
   for (const StoreField& d : kStoreFields) {

@@ -73,6 +73,13 @@ struct ParticleStore {
   /// Make this store's owned arrays a copy of src's owned particles (no halo), reusing
   /// this store's allocations: the integrator's committed-state snapshot.
   void copy_owned_from(const ParticleStore& src);
+  /// Carry the same optional fields as `other` (its has_* flags; allocates nothing).
+  void carry_like(const ParticleStore& other) {
+    has_deviator = other.has_deviator;
+    has_plastic = other.has_plastic;
+    has_damage = other.has_damage;
+    has_temperature = other.has_temperature;
+  }
   /// Bytes held by the arrays (for `shard check` and the benchmark).
   std::size_t bytes() const;
 };
