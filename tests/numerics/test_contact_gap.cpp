@@ -10,6 +10,10 @@
 //    no particle of the left block may ever reach x > 0. With the Riemann contact alone the
 //    first columns pass through each other (the control run, which must fail the same
 //    check); with the constraint they do not, and Σ m (e + v²/2) stays at round-off.
+// 4. Walls: the constraint against a rigid wall is the pair constraint with the particle's
+//    mirror image (method.md: a wall is a contact with the mirrored body), so the particle
+//    must come out of it exactly as out of the pair impulse with its image, and only when
+//    the image is within the gap and approaching (a moving wall's velocity included).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -125,6 +129,61 @@ TEST(ContactGap, LeavesOtherPairsAlone) {
     ring.mass[k] *= 2 * M_PI * ring.y[k];
   }
   EXPECT_FALSE(untouched(ring, ContactGap{0.5, kDx, true}));
+}
+
+/// Particle 0 of two_particles() near a wall through the origin with unit normal n, at
+/// distance d along it, and the wall (at rest unless told).
+std::vector<WallSpec> wall_at(const Vec2& n, const Vec2& v = Vec2::Zero()) {
+  WallSpec w;
+  w.normal = n;
+  w.point = Vec2::Zero();
+  w.velocity = v;
+  return {w};
+}
+
+TEST(WallGap, IsThePairImpulseWithTheMirrorImage) {
+  const Vec2 n(std::cos(0.4), std::sin(0.4));
+  for (const Vec2& vw : {Vec2(0, 0), Vec2(30, -70)}) {
+    ParticleStore s = two_particles(0, 1, kDx);
+    s.n_owned = 1;  // particle 0 only; it sits 0.1 Δ in front of the wall, moving into it
+    s.x[0] = 0.1 * kDx * n.x(), s.y[0] = 0.1 * kDx * n.y();
+    s.vx[0] = -400 * n.x() + 150 * n.y() + vw.x(), s.vy[0] = -400 * n.y() - 150 * n.x() + vw.y();
+    // The mirror pair: particle 0 and its image across the wall (same mass and state, the
+    // reflected velocity about the wall's), as two bodies.
+    ParticleStore pair = two_particles(0, 1, kDx);
+    pair.mass[1] = pair.mass[0];
+    pair.rho[1] = pair.rho[0];
+    pair.e[1] = pair.e[0] = s.e[0];
+    pair.x[0] = s.x[0], pair.y[0] = s.y[0], pair.vx[0] = s.vx[0], pair.vy[0] = s.vy[0];
+    const Vec2 x(s.x[0], s.y[0]), v(s.vx[0], s.vy[0]);
+    const Vec2 xi = x - 2 * x.dot(n) * n, vi = v - 2 * (v - vw).dot(n) * n;
+    pair.x[1] = xi.x(), pair.y[1] = xi.y(), pair.vx[1] = vi.x(), pair.vy[1] = vi.y();
+    ASSERT_TRUE(contact_gap_candidate(pair, 0, 1, kGap));
+    ASSERT_TRUE(contact_gap_impulse(pair, 0, 1, kGap));
+    ASSERT_EQ(enforce_wall_gap(s, wall_at(n, vw), 0.0, kGap), 1u);
+    // Tolerance: a few ulps of the ~400 m/s velocities and of the ~1e3 J/kg energy.
+    EXPECT_NEAR(s.vx[0], pair.vx[0], 1e-12 * 400);
+    EXPECT_NEAR(s.vy[0], pair.vy[0], 1e-12 * 400);
+    EXPECT_NEAR(s.e[0], pair.e[0], 1e-12 * pair.e[0]);
+    EXPECT_NEAR((Vec2(s.vx[0], s.vy[0]) - vw).dot(n), 0.0, 1e-12 * 400);  // no approach left
+  }
+}
+
+TEST(WallGap, LeavesAloneWhatIsNotApproachingWithinTheGap) {
+  const Vec2 n(0, 1);
+  auto untouched = [&](double d, double vy, const Vec2& vw = Vec2::Zero()) {
+    ParticleStore s = two_particles(0, 1, kDx);
+    s.n_owned = 1;
+    s.x[0] = 0, s.y[0] = d * kDx, s.vx[0] = 50, s.vy[0] = vy;
+    const ParticleStore before = s;
+    return enforce_wall_gap(s, wall_at(n, vw), 0.0, kGap) == 0 && s.vx == before.vx &&
+           s.vy == before.vy && s.e == before.e;
+  };
+  EXPECT_FALSE(untouched(0.2, -10));   // the image at 0.4 Δ < 0.5 Δ: stopped
+  EXPECT_TRUE(untouched(0.3, -10));    // the image at 0.6 Δ: beyond the gap
+  EXPECT_TRUE(untouched(0.2, +10));    // leaving the wall
+  EXPECT_TRUE(untouched(0.2, -10, Vec2(0, -20)));  // the wall recedes faster than it comes
+  EXPECT_FALSE(untouched(0.2, 0, Vec2(0, 5)));     // a wall moving into a particle at rest
 }
 
 /// Left and right blocks of a hydrodynamic linear solid (c = √(K/ρ0) = 4 km/s), meeting at

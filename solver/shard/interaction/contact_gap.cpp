@@ -45,6 +45,26 @@ bool contact_gap_impulse(ParticleStore& s, std::size_t i, std::size_t j, const C
   return true;
 }
 
+std::size_t enforce_wall_gap(ParticleStore& s, const std::vector<WallSpec>& walls, double time,
+                             const ContactGap& g) {
+  if (!(g.fraction > 0.0) || walls.empty()) return 0;
+  std::size_t impulses = 0;
+#pragma omp parallel for reduction(+ : impulses) schedule(static)
+  for (std::size_t k = 0; k < s.n_owned; ++k)
+    for (const WallSpec& wall : walls) {
+      const Vec2 n = wall.normal.normalized();
+      const double d = (Vec2(s.x[k], s.y[k]) - (wall.point + time * wall.velocity)).dot(n);
+      if (!(2.0 * d < g.fraction * cell_width(s, k, g))) continue;  // image beyond the gap
+      const double w = (Vec2(s.vx[k], s.vy[k]) - wall.velocity).dot(n);  // < 0: approaching
+      if (!(w < 0.0)) continue;
+      s.vx[k] -= w * n.x();
+      s.vy[k] -= w * n.y();
+      s.e[k] += 0.5 * w * w;
+      ++impulses;
+    }
+  return impulses;
+}
+
 std::size_t enforce_contact_gap(ParticleStore& s, const NeighbourList& list, const ContactGap& g) {
   if (!(g.fraction > 0.0)) return 0;
   const std::size_t no = s.n_owned;

@@ -14,7 +14,20 @@
 // tangential (sliding) motion is untouched. Cells: a particle of in-plane area A has width
 // w = min(Δ, A/Δ) along its compression (uniaxial compression keeps the lateral width Δ), and
 // two cells touch at (w_i + w_j)/2.
+//
+// Rigid walls get the same constraint with the particle's mirror image as the other side: a
+// wall is a contact with the mirrored body (method.md "Boundaries and interfaces"), so a
+// particle closer to the wall than `fraction` × half its cell width (its image then closer
+// than `fraction` × the touching distance) and approaching the wall loses its normal velocity
+// relative to the wall, and the kinetic energy lost, ½ w² per unit mass, becomes its internal
+// energy. Without it one body on a free-slip wall would not reproduce the symmetric collision
+// of two bodies, which do get the constraint; and a slow particle pressed onto a wall feels a
+// repulsion that vanishes with the distance (the kernel gradient does at r = 0), so it can
+// creep through (failed, expanded glass at ~10 m/s did).
 #include <cstddef>
+#include <vector>
+
+#include "shard/boundaries/wall.hpp"
 
 #include "shard/particles/neighbour_list.hpp"
 #include "shard/particles/particle_store.hpp"
@@ -41,5 +54,11 @@ bool contact_gap_candidate(const ParticleStore& s, std::size_t i, std::size_t j,
 /// enforce_contact_gap is these two in its order; a decomposed run sweeps the same pairs in
 /// the same order (parallel/contact_gap_ranks.hpp).
 bool contact_gap_impulse(ParticleStore& s, std::size_t i, std::size_t j, const ContactGap& gap);
+
+/// Apply the wall constraint to the owned particles of `s` against the walls at time `time`
+/// (each wall at its point + time × velocity). Per particle, so any split gives the same
+/// result. Returns the number of impulses applied.
+std::size_t enforce_wall_gap(ParticleStore& s, const std::vector<WallSpec>& walls, double time,
+                             const ContactGap& gap);
 
 }  // namespace shard

@@ -328,6 +328,8 @@ void Simulation::advance(double max_dt) {
     contact_impulses_ += parallel::enforce_contact_gap_ranks(comm_, s, im.stage.neighbours(), im.gap,
                                                              &dom->contact_traffic());
   }
+  // The same constraint against the rigid walls (per particle: any split agrees).
+  contact_impulses_ += enforce_wall_gap(s, case_.walls, time_ + dt, im.gap);
 
   // Health check (exit 3 with a diagnosis, last good state kept): find the first bad
   // particle in parallel, then describe it.
