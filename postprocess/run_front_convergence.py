@@ -1,15 +1,16 @@
-"""The glass-rod failure front against the spacing, with and without a damage-rate limit.
+"""The glass-rod failure front against the spacing, with and without damage regularisation.
 
     /usr/bin/python3 postprocess/run_front_convergence.py [--spacings 0.5,0.25,0.2,0.1]
-        [--rates 0,1] [--runs-dir runs/front_convergence] [--threads 2]
+        [--rates 0,1] [--lengths 0] [--runs-dir runs/front_convergence] [--threads 2]
         [--shard build/solver/app/shard] [--out figures/front_convergence.csv]
         [--front-command "xvfb-run -a pvpython"] [--dry-run]
 
 Runs the half model cases/glass_rod_pair_half.toml (the 500 m/s rod pair in its centre-of-mass
 frame, half the particles, the same front) at each spacing (mm; whole cells of the 5 × 100 mm
-rod) for each damage-rate limit Ḋ_max (1/µs; 0 = the paper's update, no limit). A limited
-run uses a case-local material, `base = "soda-lime-glass"` plus `damage_rate_limit`, so the
-glass is otherwise the library's. Frames every 2 µs to 20 µs. A run whose directory already
+rod) for each damage-rate limit Ḋ_max (1/µs; 0 = the paper's update, no limit) and each
+nonlocal damage length ℓ (mm; 0 = local damage, the paper's). A regularised run uses a
+case-local material, `base = "soda-lime-glass"` plus `damage_rate_limit` and/or
+`damage_length`, so the glass is otherwise the library's. Frames every 2 µs to 20 µs. A run whose directory already
 holds a completed summary.json is not repeated, so an interrupted study resumes.
 
 For each run, postprocess/failure_front.py (under --front-command) gives, at t = 20 µs and in
@@ -18,7 +19,7 @@ the pair's lab frame (half-model distance + 250 m/s × 20 µs):
   front_section    where at least half of the cross-section has failed;
   front_surface, front_axis  the surface and axis layers' farthest failed particle;
   speed            the least-squares speed of the attached zone while it grows (mm/µs, lab).
-CSV columns: rate_per_us, spacing_mm, particles, steps, wall_seconds, threads,
+CSV columns: rate_per_us, length_mm, spacing_mm, particles, steps, wall_seconds, threads,
 front_connected_mm, front_section_mm, front_surface_mm, front_axis_mm, speed_mm_per_us, run_dir.
 Exit status 0; 1 for bad arguments or a failed run or post-processing step.
 """
@@ -39,25 +40,29 @@ CASE = os.path.join(ROOT, "cases", "glass_rod_pair_half.toml")
 COM_SPEED = 250.0  # m/s: half-model frame -> lab frame of the pair
 END_TIME = 20e-6
 ROD = (100.0, 5.0)  # mm: length and radius, whole cells at every spacing
-COLUMNS = ["rate_per_us", "spacing_mm", "particles", "steps", "wall_seconds", "threads", "front_connected_mm",
+COLUMNS = ["rate_per_us", "length_mm", "spacing_mm", "particles", "steps", "wall_seconds", "threads", "front_connected_mm",
            "front_section_mm", "front_surface_mm", "front_axis_mm", "speed_mm_per_us", "run_dir"]
 
 
-def case_text(rate: float) -> str:
-    """The half-model case, with a rate-limited glass of its own if rate > 0 (1/µs)."""
+def case_text(rate: float, length: float = 0.0) -> str:
+    """The half-model case, with a glass of its own if rate > 0 (1/µs) or length > 0 (mm)."""
     with open(CASE) as f:
         text = f.read()
-    if rate <= 0:
+    if rate <= 0 and length <= 0:
         return text
     if text.count('material = "soda-lime-glass"') != 1:
         raise SystemExit(f"{CASE}: expected one body of soda-lime-glass")
-    text = text.replace('material = "soda-lime-glass"', 'material = "glass-rate-limited"')
-    return text + ('\n[[material]]\nname = "glass-rate-limited"\nbase = "soda-lime-glass"\n'
-                   f'damage_rate_limit = "{rate:g} 1/us"\n')
+    text = text.replace('material = "soda-lime-glass"', 'material = "glass-regularised"')
+    text += '\n[[material]]\nname = "glass-regularised"\nbase = "soda-lime-glass"\n'
+    if rate > 0:
+        text += f'damage_rate_limit = "{rate:g} 1/us"\n'
+    if length > 0:
+        text += f'damage_length = "{length:g} mm"\n'
+    return text
 
 
-def run_one(args, rate: float, spacing: float) -> dict:
-    name = f"rate{rate:g}_d{spacing:g}mm"
+def run_one(args, rate: float, length: float, spacing: float) -> dict:
+    name = f"rate{rate:g}_d{spacing:g}mm" + (f"_l{length:g}mm" if length > 0 else "")
     out = os.path.join(args.runs_dir, name)
     case = os.path.join(args.runs_dir, name + ".toml")
     summary = os.path.join(out, "summary.json")
@@ -70,7 +75,7 @@ def run_one(args, rate: float, spacing: float) -> dict:
     if not done:
         os.makedirs(args.runs_dir, exist_ok=True)
         with open(case, "w") as f:
-            f.write(case_text(rate))
+            f.write(case_text(rate, length))
         if subprocess.run(cmd).returncode != 0:
             raise SystemExit(f"run_front_convergence: {name} failed (see {out})")
     s = json.load(open(summary))
@@ -88,7 +93,7 @@ def run_one(args, rate: float, spacing: float) -> dict:
         raise SystemExit(f"run_front_convergence: {out}: last frame at {row['time']} s, not 20 µs")
     shift = COM_SPEED * END_TIME  # the half model's contact plane moves at −250 m/s in the lab
     lab = lambda k: (row[k] + shift) * 1e3  # noqa: E731  (mm; NaN stays NaN)
-    return {"rate_per_us": rate, "spacing_mm": spacing, "particles": s["particles"], "steps": s["steps"],
+    return {"rate_per_us": rate, "length_mm": length, "spacing_mm": spacing, "particles": s["particles"], "steps": s["steps"],
             "wall_seconds": round(s["wall_seconds"], 1), "threads": s["threads"],
             "front_connected_mm": lab("front_connected"), "front_section_mm": lab("front_section"),
             "front_surface_mm": lab("front_surface"), "front_axis_mm": lab("front_axis"),
@@ -100,6 +105,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--spacings", default="0.5,0.25,0.2,0.1", help="mm, comma-separated")
     ap.add_argument("--rates", default="0,1", help="damage-rate limits in 1/µs (0 = none), comma-separated")
+    ap.add_argument("--lengths", default="0", help="nonlocal damage lengths in mm (0 = local), comma-separated")
     ap.add_argument("--runs-dir", default=os.path.join("runs", "front_convergence"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--shard", default=os.path.join(ROOT, "build", "solver", "app", "shard"))
@@ -110,17 +116,20 @@ def main(argv=None) -> int:
     try:
         spacings = [float(v) for v in args.spacings.split(",")]
         rates = [float(v) for v in args.rates.split(",")]
+        lengths = [float(v) for v in args.lengths.split(",")]
     except ValueError:
-        ap.error("--spacings and --rates are comma-separated numbers")
+        ap.error("--spacings, --rates and --lengths are comma-separated numbers")
     for d in spacings:
         cells = [length / d for length in ROD]
         if d <= 0 or any(abs(c - round(c)) > 1e-6 * c for c in cells):
             ap.error(f"--spacings: {d:g} mm does not divide the rod ({ROD[0]:g} x {ROD[1]:g} mm) into whole cells")
     if any(r < 0 for r in rates):
         ap.error("--rates: a rate limit is >= 0 (0 = none)")
+    if any(length < 0 for length in lengths):
+        ap.error("--lengths: a damage length is >= 0 (0 = local)")
     if not args.dry_run and not os.access(args.shard, os.X_OK):
         ap.error(f"--shard: {args.shard} is not an executable (build first)")
-    rows = [run_one(args, r, d) for r in rates for d in sorted(spacings, reverse=True)]
+    rows = [run_one(args, r, ell, d) for r in rates for ell in lengths for d in sorted(spacings, reverse=True)]
     if args.dry_run:
         return 0
     with open(args.out, "w") as f:
@@ -129,7 +138,7 @@ def main(argv=None) -> int:
             f.write(",".join(f"{r[c]:.4g}" if isinstance(r[c], float) else str(r[c]) for c in COLUMNS) + "\n")
     print(f"wrote {args.out}")
     for r in rows:
-        print(f"rate {r['rate_per_us']:g}/us  Δ {r['spacing_mm']:g} mm: attached {r['front_connected_mm']:.1f} mm, "
+        print(f"rate {r['rate_per_us']:g}/us  ℓ {r['length_mm']:g} mm  Δ {r['spacing_mm']:g} mm: attached {r['front_connected_mm']:.1f} mm, "
               f"half-section {r['front_section_mm']:.1f} mm, speed {r['speed_mm_per_us']:.2f} mm/us "
               f"({r['steps']} steps, {r['wall_seconds']:.0f} s)")
     return 0

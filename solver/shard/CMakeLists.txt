@@ -9,6 +9,7 @@ add_library(shard_numerics OBJECT
   interaction/gradient_pass.cpp
   interaction/pair_pass.cpp
   interaction/contact_gap.cpp
+  interaction/nonlocal_average.cpp
   integration/time_step.cpp
   simulation/scene_builder.cpp
   simulation/stage.cpp

@@ -99,6 +99,14 @@ add_test(NAME cli.restart_matches_uninterrupted_contact_impulses
 set_tests_properties(cli.restart_matches_uninterrupted_contact_impulses PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
+# The same chain with nonlocal JH-2 damage: the averaged driver is state (checkpointed), and
+# its cell grid is rebuilt at the neighbour rebuilds, which a restart reproduces.
+add_test(NAME cli.restart_matches_uninterrupted_nonlocal_damage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:shard> ${D}/nonlocal_b4c.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart_chain_nonlocal 2)
+set_tests_properties(cli.restart_matches_uninterrupted_nonlocal_damage PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
 add_test(NAME cli.numerical_failure_exit_3
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_failure.sh $<TARGET_FILE:shard> ${D}/good.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/failure_run)

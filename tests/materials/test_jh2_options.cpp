@@ -7,7 +7,10 @@
 //   - with D1 > 0, every step satisfies step 7, ΔD = Δε_p/ε_p^f(P);
 //   - the damage-rate limit Ḋ_max caps every step's damage growth at Ḋ_max Δt, so with
 //     D1 = 0 the history is the ramp D = Ḋ_max (t − t_onset); a limit that is never reached
-//     changes nothing, bit for bit.
+//     changes nothing, bit for bit;
+//   - nonlocal damage (damage_length) is step 7 with the averaged plastic strain increment
+//     Δt q̄ in place of the point's own: fed its own Δε_p/Δt it gives the local history, fed
+//     nothing it does not damage by plastic strain (tension, step 6, stays local).
 //
 // The parameter set is the illustrative ceramic of Johnson & Holmquist 1994 ("An improved
 // computational constitutive model for brittle materials", AIP Conf. Proc. 309, 981–984), as
@@ -275,6 +278,97 @@ TEST(Jh2DamageRateLimit, TensionAndB4CSnapBackAreRateLimitedToo) {
   ASSERT_GT(k0, 0);
   EXPECT_NEAR(rows[k0].D, 1e6 * dt, 1e-12);  // not 1: the first step of the ramp
   EXPECT_NEAR(rows[k0 + 1].D, 2e6 * dt, 1e-12);
+}
+
+
+// A compression path stepped by hand (Δt = 1 ns, ε̇ = 1e5 1/s, to 5 %): the state, the
+// strain rate and the density of each step, the same for the routes compared.
+struct PathStep {
+  StrainRate d;
+  double rho;
+};
+std::vector<PathStep> compression_path(const MaterialParams& p) {
+  std::vector<PathStep> path;
+  double rho = p.rho0;
+  for (int k = 0; k < 500; ++k) {
+    PathStep st;
+    st.d.xx = -1e5;
+    rho *= std::exp(1e5 * 1e-9);
+    st.rho = rho;
+    path.push_back(st);
+  }
+  return path;
+}
+
+TEST(Jh2NonlocalDamage, OwnIncrementAsTheAverageGivesTheLocalHistory) {
+  // Step 7 with Δt q̄, q̄ = the local solution's own Δε_p/Δt of the step, is step 7 itself:
+  // the nonlocal route then follows the local one to round-off (the iterative one to its
+  // solve tolerance, 1e-10 in D), through damage onset and complete failure.
+  const MaterialParams local = jh1994();
+  MaterialParams nl = local;
+  nl.damage_length = 1e-3;
+  const Material ml(local), mn(nl);
+  const double dt = 1e-9;
+  for (Jh2Update mode : kModes) {
+    PointState s = ml.initial_state(local.rho0, 0.0);
+    bool failed = false;
+    for (const PathStep& st : compression_path(local)) {
+      PointState a, b;
+      ml.update(s, st.d, dt, st.rho, 0.0, mode, a);
+      mn.update(s, st.d, dt, st.rho, 0.0, mode, b, (a.eps_p - s.eps_p) / dt);
+      EXPECT_EQ(a.damage_driver, 0.0);  // a local material reports none
+      ASSERT_NEAR(b.D, a.D, 1e-9) << name(mode);
+      ASSERT_NEAR(b.P, a.P, 1e-6 * std::abs(a.P) + 1.0) << name(mode);
+      ASSERT_NEAR(b.sig_e, a.sig_e, 1e-6 * a.sig_e + 1.0) << name(mode);
+      failed = failed || a.D == 1.0;
+      s = a;
+    }
+    EXPECT_TRUE(failed) << name(mode);  // the path went through complete failure
+  }
+}
+
+TEST(Jh2NonlocalDamage, NoAverageNoPlasticDamageButTensionStaysLocal) {
+  MaterialParams nl = jh1994();
+  nl.damage_length = 1e-3;
+  const Material m(nl);
+  for (Jh2Update mode : kModes) {
+    PointState s = m.initial_state(nl.rho0, 0.0);
+    double plastic = 0;
+    for (const PathStep& st : compression_path(nl)) {
+      PointState out;
+      m.update(s, st.d, 1e-9, st.rho, 0.0, mode, out, 0.0);
+      ASSERT_EQ(out.D, 0.0) << name(mode);  // yields, but its neighbourhood does not
+      // The driver is the point's plastic strain rate: Δε_p/Δt of step 5.
+      EXPECT_NEAR(out.damage_driver * 1e-9, out.eps_p - s.eps_p, 1e-15) << name(mode);
+      plastic = std::max(plastic, out.damage_driver);
+      s = out;
+    }
+    EXPECT_GT(plastic, 0.0) << name(mode);
+    // Tension: P* + T* ≤ 0 fails the point at once whatever the average (step 6, local).
+    const double rho = nl.rho0 * 0.997;  // K1 μ = −0.39 GPa < −T = −0.2 GPa
+    StrainRate d;
+    d.xx = 1e4;
+    PointState t = m.initial_state(rho, 0.0), out;
+    m.update(t, d, 1e-9, rho, 0.0, mode, out, 0.0);
+    EXPECT_EQ(out.D, 1.0) << name(mode);
+  }
+}
+
+TEST(Jh2NonlocalDamage, D1ZeroFailsOnceTheAverageIsPositive) {
+  MaterialParams nl = jh1994();
+  nl.D1 = 0.0;
+  nl.damage_length = 1e-3;
+  const Material m(nl);
+  StrainRate d;
+  d.xx = -1e5;
+  for (Jh2Update mode : kModes) {
+    const PointState s = m.initial_state(nl.rho0 * 1.001, 0.0);  // intact, elastic step
+    PointState out;
+    m.update(s, d, 1e-9, nl.rho0 * 1.0011, 0.0, mode, out, 1e-3);
+    EXPECT_EQ(out.D, 1.0) << name(mode);
+    m.update(s, d, 1e-9, nl.rho0 * 1.0011, 0.0, mode, out, 0.0);
+    EXPECT_EQ(out.D, 0.0) << name(mode);
+  }
 }
 
 }  // namespace

@@ -152,6 +152,38 @@ radius = "0.12 mm"
   if (Communicator::world().is_root()) EXPECT_GT(s.sums.max_D, 0.0) << "the scene must exercise JH-2 damage";
 }
 
+// Nonlocal damage (interaction/nonlocal_average.hpp): the same B4C impact with a damage
+// length of 4 spacings, wider than the pair passes' reach, so the halo must hold the
+// averaging neighbourhood too; the average's fixed order makes it bitwise.
+TEST(RankIndependence, PlanarJh2ImpactWithNonlocalDamage) {
+  const Outcome s = expect_rank_independent(scene(R"(
+[scene]
+geometry = "planar"
+spacing  = "50 um"
+end_time = "1 us"
+[[body]]
+name = "flyer"
+material = "b4c-nonlocal"
+x = ["-1 mm", "0 mm"]
+y = ["0 mm", "1 mm"]
+velocity = ["2000 m/s", "0 m/s"]
+[[body]]
+name = "target"
+material = "b4c-nonlocal"
+x = ["0 mm", "2 mm"]
+y = ["0 mm", "1 mm"]
+[[material]]
+name = "b4c-nonlocal"
+base = "b4c"
+damage_length = "0.2 mm"
+)"));
+  if (!Communicator::world().is_root()) return;
+  EXPECT_GT(s.sums.max_D, 0.0) << "the scene must exercise JH-2 damage";
+  double driven = 0;
+  for (std::size_t k = 0; k < s.state.n_owned; ++k) driven = std::max(driven, s.state.damage_driver[k]);
+  EXPECT_GT(driven, 0.0) << "and the nonlocal driver";
+}
+
 // Axisymmetric: two glass rods at 500 m/s (the paper's scene, coarse), with the axis images.
 TEST(RankIndependence, AxisymmetricGlassRods) {
   const Outcome s = expect_rank_independent(scene(R"(

@@ -204,7 +204,7 @@ TEST(MaterialFile, ToTomlRoundTrip) {
           &MaterialParams::P_HEL, &MaterialParams::sigma_HEL, &MaterialParams::T, &MaterialParams::A,
           &MaterialParams::N, &MaterialParams::C, &MaterialParams::B, &MaterialParams::M,
           &MaterialParams::sigma_fmax, &MaterialParams::D1, &MaterialParams::D2, &MaterialParams::eps0,
-          &MaterialParams::damage_rate_limit})
+          &MaterialParams::damage_rate_limit, &MaterialParams::damage_length})
       EXPECT_EQ(a.*p, m.*p) << name << "\n" << text;
   }
 }
@@ -219,12 +219,13 @@ TEST(MaterialFile, RequiredParameterLists) {
   EXPECT_EQ(required_parameters(FailureKind::johnson_cook).size(), 5u);
   EXPECT_TRUE(required_parameters(FailureKind::none).empty());
   // 29 before Johnson–Cook; then `failure` and 14 Johnson–Cook parameters
-  EXPECT_EQ(material_keys().size(), 45u);  // + damage_rate_limit
+  EXPECT_EQ(material_keys().size(), 46u);  // + damage_rate_limit, damage_length
 }
 
 // JH-2 options (jh2_strength.hpp): D1 = 0 is instantaneous failure and B = 0 no fractured
-// strength, both accepted; the damage-rate limit is optional, in 1/s or any rate unit, off
-// when absent, and survives the round trip through material_to_toml (the case as run).
+// strength, both accepted; the damage-rate limit and the nonlocal damage length are optional,
+// in any unit of their dimension, off when absent, and survive the round trip through
+// material_to_toml (the case as run).
 TEST(MaterialFile, Jh2DamageOptions) {
   const MaterialParams d1 = parse_text(jh2_text("D1 = 0\n", "D1"))[0];
   EXPECT_EQ(d1.D1, 0.0);
@@ -241,6 +242,14 @@ TEST(MaterialFile, Jh2DamageOptions) {
                      {"material.m.damage_rate_limit", "\"3 us\"", "wrong dimension"});
   expect_input_error([] { parse_text(jh2_text("damage_rate_limit = -1e6\n")); },
                      {"material.m.damage_rate_limit", "must be > 0"});
+  // The nonlocal damage length: a length in any length unit, converted exactly; off when
+  // absent; round trip.
+  EXPECT_EQ(off.damage_length, 0.0);
+  EXPECT_EQ(material_to_toml(off).find("damage_length"), std::string::npos);
+  const MaterialParams nl = parse_text(jh2_text("damage_length = \"500 um\"\n"))[0];
+  EXPECT_EQ(nl.damage_length, 5e-4);
+  EXPECT_EQ(parse_text(jh2_text("damage_length = \"0.5 mm\"\n"))[0].damage_length, 5e-4);
+  EXPECT_EQ(parse_text(material_to_toml(nl))[0].damage_length, 5e-4);
 }
 
 // ---- validation: each class of error names the file, the key and the value ----

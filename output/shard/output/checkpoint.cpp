@@ -368,6 +368,12 @@ Checkpoint read_checkpoint(const fs::path& path) {
   for (const StoreField& f : kStoreFields) {
     if (!f.state || !s.carries(f.carrier)) continue;
     const std::string name(f.name);
+    // The damage driver is written since nonlocal damage exists; older files have none, and
+    // their runs were local, where nothing reads it: zero.
+    if (f.name == "damage_driver" && H5Lexists(g.get(), name.c_str(), H5P_DEFAULT) <= 0) {
+      (s.*(f.member)).assign(n, 0.0);
+      continue;
+    }
     s.*(f.member) = read_dataset<double>(g.get(), name.c_str(), n, H5T_NATIVE_DOUBLE, path);
   }
   for (const IdentityField& f : kIdentityFields) {

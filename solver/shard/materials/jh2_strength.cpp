@@ -42,9 +42,10 @@ Jh2Strength::Jh2Strength(const MaterialParams& p, bool bulking)
   need(sigma_HEL_, "sigma_HEL (or HEL > P_HEL)");
   need(eps0_, "eps0");
   need(rho0_, "rho0");
-  if (!(D1_ >= 0.0) || !(rate_limit_ >= 0.0)) {
+  if (!(D1_ >= 0.0) || !(rate_limit_ >= 0.0) || !(p.damage_length >= 0.0)) {
     std::ostringstream msg;
-    msg << "JH-2 material '" << p.name << "': D1 and damage_rate_limit must not be negative";
+    msg << "JH-2 material '" << p.name
+        << "': D1, damage_rate_limit and damage_length must not be negative";
     throw std::invalid_argument(msg.str());
   }
 }
@@ -83,6 +84,11 @@ double Jh2Strength::damage(const Jh2Surfaces& s, double D_old, double deps) cons
   return std::min(1.0, D_old + deps / s.eps_f);                 // step 7
 }
 
+double Jh2Strength::nonlocal_damage(const Jh2Surfaces& s, double D_old, double q_bar,
+                                    double dt) const {
+  return std::clamp(rate_limited(damage(s, D_old, dt * q_bar), D_old, dt), D_old, 1.0);
+}
+
 double Jh2Strength::elastic_energy(const Jh2Surfaces& s, double D) const {
   const double se = s.at(D);
   return se * se / (6.0 * G_);  // step 13
@@ -106,11 +112,11 @@ double Jh2Strength::pressure(const EosModel& eos, double rho, double e, double d
 
 Jh2Result Jh2Strength::update(const PointState& old, const Deviator& trial, double eps_rate,
                               double dt, double rho, double e, const EosModel& eos,
-                              Jh2Update mode) const {
+                              Jh2Update mode, std::optional<double> q_bar) const {
   const double sig_trial = equivalent_stress(trial);  // step 3
   if (mode == Jh2Update::explicit_lagged)
-    return update_explicit(old, trial, sig_trial, eps_rate, dt, rho, e, eos);
-  return update_iterative(old, trial, sig_trial, eps_rate, dt, rho, e, eos);
+    return update_explicit(old, trial, sig_trial, eps_rate, dt, rho, e, eos, q_bar);
+  return update_iterative(old, trial, sig_trial, eps_rate, dt, rho, e, eos, q_bar);
 }
 
 Jh2Result Jh2Strength::finish(const PointState& old, const Deviator& trial, double sig_trial,
@@ -136,7 +142,8 @@ Jh2Result Jh2Strength::finish(const PointState& old, const Deviator& trial, doub
 
 Jh2Result Jh2Strength::update_explicit(const PointState& old, const Deviator& trial,
                                        double sig_trial, double eps_rate, double dt, double rho,
-                                       double e, const EosModel& eos) const {
+                                       double e, const EosModel& eos,
+                                       std::optional<double> q_bar) const {
   const double rf = rate_factor(eps_rate);
   // Steps 6, 8, 9 with Pⁿ (lagged), computing only what this point needs (one pow() for an
   // intact point): σ_i unless it has failed, σ_f once damaged, ε_p^f when it yields.
@@ -148,12 +155,18 @@ Jh2Result Jh2Strength::update_explicit(const PointState& old, const Deviator& tr
   double deps = 0.0;
   if (sig_trial > s.at(old.D))
     deps = std::max(0.0, dt * eps_rate - (old.sig_e - old.sig_e_prev) / (3.0 * G_));
-  if (deps > 0.0) s.eps_f = failure_strain(old.P);
-  double D = rate_limited(damage(s, old.D, deps), old.D, dt);  // steps 6–7, Ḋ ≤ Ḋ_max
-  D = std::clamp(D, old.D, 1.0);
+  if (deps > 0.0 || (q_bar && *q_bar > 0.0)) s.eps_f = failure_strain(old.P);
+  double D;
+  if (q_bar) {
+    D = nonlocal_damage(s, old.D, *q_bar, dt);  // step 7 with the averaged Δε_p
+  } else {
+    D = rate_limited(damage(s, old.D, deps), old.D, dt);  // steps 6–7, Ḋ ≤ Ḋ_max
+    D = std::clamp(D, old.D, 1.0);
+  }
   if (old.D == 0.0 && D > 0.0) s.sigma_f = fractured_strength(old.P, rf);  // newly damaged
   Jh2Result r = finish(old, trial, sig_trial, s, D, rho, e, eos);
   r.deps_p = deps;
+  if (q_bar) r.driver = deps / dt;
   return r;
 }
 
@@ -161,7 +174,8 @@ Jh2Result Jh2Strength::update_explicit(const PointState& old, const Deviator& tr
 
 Jh2Result Jh2Strength::update_iterative(const PointState& old, const Deviator& trial,
                                         double sig_trial, double eps_rate, double dt,
-                                        double rho, double e, const EosModel& eos) const {
+                                        double rho, double e, const EosModel& eos,
+                                        std::optional<double> q_bar) const {
   const double rf = rate_factor(eps_rate);
   const double mu = rho / rho0_ - 1.0;
   const double Dn = old.D;
@@ -266,11 +280,23 @@ Jh2Result Jh2Strength::update_iterative(const PointState& old, const Deviator& t
   }
   // (b) elastic: D = Dⁿ, p = p_tr (no bulking change) — falls through with the defaults
 
+  const bool loading = s_tr.fails || sig_trial > s_tr.at(Dn);
+  if (q_bar) {
+    // Step 7 with the averaged Δε_p sets D^{n+1} (ε_p^f at the local solution's pressure),
+    // and steps 13–15 are solved again at that D.
+    Jh2Surfaces s_loc = surfaces(p, rf);
+    s_loc.fails = s_tr.fails;
+    const double D_nl = nonlocal_damage(s_loc, Dn, *q_bar, dt);
+    if (D_nl != D) {
+      D = D_nl;
+      p = solve_pressure(D, p);
+    }
+  }
   const Jh2Surfaces s = surfaces(p, rf);
   Jh2Result r = finish(old, trial, sig_trial, s, D, rho, e, eos);
-  const bool loading = s_tr.fails || sig_trial > s_tr.at(Dn);
   r.deps_p = loading ? step5(s, D) : 0.0;  // step 5: zero inside the current surface
   r.iterations = iterations;
+  if (q_bar) r.driver = r.deps_p / dt;  // the point's own plastic strain rate at D^{n+1}
   return r;
 }
 

@@ -44,6 +44,19 @@
 // above the damaged strength for up to 1/Ḋ_max (the delay); and a point failing in tension
 // keeps failing while it sits on its tensile floor −T (1 − D) (on_tensile_floor).
 //
+// Nonlocal damage (optional, material key damage_length ℓ in m; absent = the paper's local
+// update; docs/method.md §7 "Nonlocal damage"). The driver of step 7, the plastic strain
+// increment, is averaged over a material length: each update reports the point's plastic
+// strain rate q = Δε_p/Δt of step 5 (its damage driver); the caller averages q over the
+// body's points within ℓ (interaction/nonlocal_average.hpp, a weight that does not depend on
+// Δ) and passes the average q̄ of the last committed step; step 7 then takes Δt q̄ in place of
+// the point's own Δε_p, with the point's own ε_p^f: D^{n+1} = min(1, Dⁿ + Δt q̄/ε_p^f) (D1 = 0:
+// D = 1 once q̄ > 0). Tension (step 6, P* + T* ≤ 0) stays local, as in the paper. The average
+// is of the previous step's rates (lagged one step, as step 5 lags σ_e), so one pass per step
+// suffices. It is the nonlocal integral damage of Pijaudier-Cabot & Bažant (J. Eng. Mech. 113
+// (1987) 1512–1533) with the plastic strain as the nonlocal variable: softening then
+// localises over ℓ, not over one spacing.
+//
 // Snap-back. On the damage surface, with P fixed, step 5 + 7 + 10 give
 //   ΔD (1 − r) = Δt ε̇/ε_p^f (+ terms from dσ_i, dσ_f),   r = (σ_i − σ_f)/(3G ε_p^f).
 // For r < 1 (the glass sets, r ≈ 0.75–1.0) damage grows at a finite rate. For r > 1
@@ -52,6 +65,7 @@
 // reached, and the explicit update does the same within a few steps (its ΔD grows by a
 // factor ≈ 1 + r per step), so the two agree to O(Δt) in strain.
 #include <algorithm>
+#include <optional>
 
 #include "shard/core/types.hpp"
 #include "shard/materials/eos.hpp"
@@ -79,6 +93,7 @@ struct Jh2Result {
   double deps_p = 0;  // Δε_p of step 5
   double sig_e = 0;   // post-return σ_e^{n+1}
   int iterations = 0; // outer iterations of the iterative solve (0 for explicit)
+  double driver = 0;  // plastic strain rate Δε_p/Δt of step 5, 1/s (nonlocal damage's driver)
 };
 
 class Jh2Strength {
@@ -130,17 +145,22 @@ class Jh2Strength {
 
   /// One update from the committed state `old` (method.md §7 steps 3–11, 13–15) given the
   /// elastic trial Ŝ (steps 1–2), the equivalent strain rate ε̇ (step 4), and ρ^{n+1},
-  /// e^{n+1}. Throws std::runtime_error if the iterative solve does not converge.
+  /// e^{n+1}. `nonlocal_driver` (nonlocal damage only) is the averaged plastic strain
+  /// rate q̄, 1/s, whose Δt q̄ replaces the point's Δε_p in step 7. Throws std::runtime_error
+  /// if the iterative solve does not converge.
   Jh2Result update(const PointState& old, const Deviator& trial, double eps_rate, double dt,
-                   double rho, double e, const EosModel& eos, Jh2Update mode) const;
+                   double rho, double e, const EosModel& eos, Jh2Update mode,
+                   std::optional<double> nonlocal_driver = std::nullopt) const;
+  /// D^{n+1} from the averaged plastic strain rate q̄ (steps 6–7 with Δt q̄, rate-limited).
+  double nonlocal_damage(const Jh2Surfaces& s, double D_old, double q_bar, double dt) const;
 
  private:
   Jh2Result update_explicit(const PointState& old, const Deviator& trial, double sig_trial,
                             double eps_rate, double dt, double rho, double e,
-                            const EosModel& eos) const;
+                            const EosModel& eos, std::optional<double> q_bar) const;
   Jh2Result update_iterative(const PointState& old, const Deviator& trial, double sig_trial,
                              double eps_rate, double dt, double rho, double e,
-                             const EosModel& eos) const;
+                             const EosModel& eos, std::optional<double> q_bar) const;
   /// Steps 10, 11, 13, 14, 15 for a chosen D^{n+1} and the surfaces `s` of that step.
   Jh2Result finish(const PointState& old, const Deviator& trial, double sig_trial,
                    const Jh2Surfaces& s, double D, double rho, double e,

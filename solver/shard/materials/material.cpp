@@ -83,7 +83,8 @@ double Material::shear_speed(double rho) const {
 }
 
 void Material::update(const PointState& old, const StrainRate& d, double dt, double rho_new,
-                      double e_new, Jh2Update mode, PointState& out) const {
+                      double e_new, Jh2Update mode, PointState& out,
+                      std::optional<double> nonlocal_driver) const {
   // `old` and `out` may alias: read everything needed from `old` first.
   const PointState o = old;
   out = o;
@@ -104,7 +105,8 @@ void Material::update(const PointState& old, const StrainRate& d, double dt, dou
             Jh2Result r;
             try {
               r = model.update(o, trial, equivalent_strain_rate(d), dt, rho_new, e_new,
-                               models_->eos, mode);
+                               models_->eos, mode,
+                               params_.damage_length > 0.0 ? nonlocal_driver : std::nullopt);
             } catch (const std::runtime_error& err) {
               throw std::runtime_error("material '" + params_.name + "': " + err.what());
             }
@@ -115,6 +117,7 @@ void Material::update(const PointState& old, const StrainRate& d, double dt, dou
             out.eps_p = o.eps_p + r.deps_p;
             out.sig_e_prev = o.sig_e;  // shift σ_eⁿ → σ_eⁿ⁻¹ (Table 1 step 5)
             out.sig_e = r.sig_e;
+            out.damage_driver = r.driver;
           } else if constexpr (std::is_same_v<M, JohnsonCookStrength>) {
             const JcResult r = model.update(o, trial, dt, rho_new);
             out.S = r.S;

@@ -2,6 +2,7 @@
 // A material = an EOS + a strength model, both selected by data (MaterialParams).
 // Interface contract used by the SPH integrator and by `shard point`.
 #include <memory>
+#include <optional>
 
 #include "shard/core/types.hpp"
 #include "shard/materials/material_params.hpp"
@@ -59,9 +60,17 @@ class Material {
   /// and the new density rho_new and specific energy e_new, compute out.S (trial, return
   /// mapping, Jaumann rotation), out.P (EOS, bulking, tensile floor) and the damage state.
   /// `old` is never modified, so a predictor stage can call this without committing.
+  /// `nonlocal_driver`: for a JH-2 material with a damage_length, the averaged damage driver
+  /// of the point's neighbourhood (jh2_strength.hpp, "Nonlocal damage"); ignored otherwise.
   /// Throws std::runtime_error if the iterative JH-2 update does not converge.
   void update(const PointState& old, const StrainRate& d, double dt, double rho_new,
-              double e_new, Jh2Update mode, PointState& out) const;
+              double e_new, Jh2Update mode, PointState& out,
+              std::optional<double> nonlocal_driver = std::nullopt) const;
+
+  /// The nonlocal damage length ℓ, m (0: local damage, the paper's).
+  double damage_length() const {
+    return params_.strength == StrengthKind::jh2 ? params_.damage_length : 0.0;
+  }
 
   /// Initial state at rest at density rho and energy e (S = 0, D = 0).
   PointState initial_state(double rho, double e) const;

@@ -46,6 +46,10 @@ struct MaterialParams {
   // Optional JH-2 damage-rate limit Ḋ ≤ damage_rate_limit, 1/s (jh2_strength.hpp); 0 = off (the
   // paper's algorithm).
   double damage_rate_limit = 0;
+  // Optional JH-2 nonlocal damage: the damage driver is averaged over a material length
+  // damage_length ℓ, m (jh2_strength.hpp, interaction/nonlocal_average.hpp); 0 = off (local,
+  // the paper's algorithm).
+  double damage_length = 0;
 
   // Johnson–Cook strength (materials/johnson_cook.hpp): σ_y = (A + B ε_pⁿ)(1 + C ln ε̇*)(1 − T*ᵐ)
   double jc_A = 0, jc_B = 0;          // Pa

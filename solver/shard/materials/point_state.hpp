@@ -18,6 +18,8 @@ struct PointState {
   double eps_p = 0;       // accumulated equivalent plastic strain
   double sig_e = 0;       // σ_e^n, post-return equivalent stress of the last committed step
   double sig_e_prev = 0;  // σ_e^{n-1}, the one before (Table 1 step 5 lags on both)
+  double damage_driver = 0;  // JH-2 plastic strain rate Δε_p/Δt of the last step, 1/s: the
+                             // nonlocal damage's driver (jh2_strength.hpp)
 
   // Johnson–Cook bodies (materials/johnson_cook.hpp): D and eps_p above, and
   double temperature = 0;  // K (0: not tracked by this material)

@@ -38,7 +38,8 @@ inline std::string_view mass_unit(Geometry g) { return g == Geometry::planar ? "
 
 // halo = what the pair-input packing reads (interaction/pair_inputs.hpp): position,
 // velocity, mass and density (volume), pressure and deviator (traction), the sound speeds
-// (impedances), and D (a fully failed pair carries no tension).
+// (impedances), and D (a fully failed pair carries no tension); and the damage driver, which
+// the nonlocal damage average reads on neighbours (interaction/nonlocal_average.hpp).
 inline constexpr StoreField kStoreFields[] = {
     {"x", &ParticleStore::x, "m", Carrier::every, true, true, "position along x (the axis in axisymmetric scenes)"},
     {"y", &ParticleStore::y, "m", Carrier::every, true, true, "position along y (the radius in axisymmetric scenes)"},
@@ -59,6 +60,7 @@ inline constexpr StoreField kStoreFields[] = {
     {"dP", &ParticleStore::dP, "Pa", Carrier::damage, true, false, "JH-2 bulking pressure ΔP"},
     {"sig_e", &ParticleStore::sig_e, "Pa", Carrier::damage, true, false, "JH-2 post-return equivalent stress of the last step"},
     {"sig_e_prev", &ParticleStore::sig_e_prev, "Pa", Carrier::damage, true, false, "JH-2 equivalent stress of the step before"},
+    {"damage_driver", &ParticleStore::damage_driver, "1/s", Carrier::damage, true, true, "JH-2 plastic strain rate of the last step, the nonlocal damage driver (read on neighbours by the nonlocal average)"},
     {"temperature", &ParticleStore::temperature, "K", Carrier::thermal, true, false, "temperature (Johnson–Cook adiabatic heating)"},
 };
 
@@ -147,6 +149,7 @@ inline void bulking_pressure(const OutputContext& c, std::size_t i, double* o) {
 inline void sound_speed(const OutputContext& c, std::size_t i, double* o) { o[0] = c.store.cL[i]; }
 inline void shear_sound_speed(const OutputContext& c, std::size_t i, double* o) { o[0] = c.store.cS[i]; }
 inline void temperature(const OutputContext& c, std::size_t i, double* o) { o[0] = at(c.store.temperature, i); }
+inline void damage_driver(const OutputContext& c, std::size_t i, double* o) { o[0] = at(c.store.damage_driver, i); }
 }  // namespace output_fill
 
 inline constexpr std::string_view kTensorComponents = "XX,YY,ZZ,XY,YZ,XZ";
@@ -181,6 +184,9 @@ inline constexpr OutputField kOutputFields[] = {
      "shear sound speed c_S", "", output_fill::shear_sound_speed},
     {"temperature", 1, OutputType::float64, "K", Carrier::thermal, false,
      "temperature (Johnson–Cook bodies; 0 elsewhere)", "", output_fill::temperature},
+    {"damage_driver", 1, OutputType::float64, "1/s", Carrier::damage, false,
+     "JH-2 plastic strain rate of the last step: the nonlocal damage driver (0 in local runs)",
+     "", output_fill::damage_driver},
 };
 
 /// The output quantity called `name`, or null.

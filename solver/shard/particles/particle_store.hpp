@@ -37,7 +37,7 @@ struct ParticleStore {
   // --- plastic strain (Carrier::plastic)
   std::vector<double> eps_p;
   // --- JH-2 damage state (Carrier::damage)
-  std::vector<double> D, dP, sig_e, sig_e_prev;
+  std::vector<double> D, dP, sig_e, sig_e_prev, damage_driver;
   // --- temperature, K (Carrier::thermal)
   std::vector<double> temperature;
   // --- identity

@@ -40,6 +40,7 @@ const ParamSpec kParams[] = {
     {"D1", Dimension::dimensionless, &P::D1, Bound::non_negative, "JH-2 damage: plastic strain to failure eps_f = D1 (P* + T*)^D2; D1 = 0: the point fails completely in the step it first deforms plastically", ""},
     {"D2", Dimension::dimensionless, &P::D2, Bound::non_negative, "JH-2 damage exponent (see D1)", ""},
     {"eps0", Dimension::rate, &P::eps0, Bound::positive, "JH-2 and Johnson-Cook: reference strain rate, eps_rate* = eps_rate / eps0", "1 1/s"},
+    {"damage_length", Dimension::length, &P::damage_length, Bound::positive, "JH-2 nonlocal damage: the damage driver is averaged over the body's points within this material length (nonlocal integral damage); absent = off (the paper's local update)", ""},
     {"damage_rate_limit", Dimension::rate, &P::damage_rate_limit, Bound::positive, "JH-2 damage-rate limit: damage grows by at most damage_rate_limit x time step (delay damage); absent = off (the paper's update)", ""},
     // Johnson–Cook strength, heating and failure (materials/johnson_cook.hpp)
     {"jc_A", Dimension::pressure, &P::jc_A, Bound::positive, "Johnson-Cook: yield stress at zero plastic strain, sigma_y = (A + B eps_p^n)(1 + C ln eps_rate*)(1 - T*^m)", ""},
@@ -230,6 +231,11 @@ MaterialEntry resolve_material(const MaterialDraft& draft, const MaterialEntry* 
   // silently ignored.
   if (e.given.count("damage_rate_limit") && m.strength != StrengthKind::jh2)
     fail_value("damage_rate_limit", Dimension::rate, m.damage_rate_limit,
+               std::string("applies to strength \"jh2\" only (this material's is \"") +
+                   to_string(m.strength) + "\")");
+
+  if (e.given.count("damage_length") && m.strength != StrengthKind::jh2)
+    fail_value("damage_length", Dimension::length, m.damage_length,
                std::string("applies to strength \"jh2\" only (this material's is \"") +
                    to_string(m.strength) + "\")");
 

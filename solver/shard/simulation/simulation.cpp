@@ -8,6 +8,7 @@
 
 #include "shard/integration/time_step.hpp"
 #include "shard/interaction/contact_gap.hpp"
+#include "shard/interaction/nonlocal_average.hpp"
 #include "shard/interaction/rates.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/parallel/contact_gap_ranks.hpp"
@@ -32,6 +33,8 @@ struct Simulation::Impl {
   NeighbourSchedule schedule;  // when to rebuild the lists (neighbour_schedule.hpp)
   std::unique_ptr<parallel::Domain> domain;  // several ranks only (parallel/domain.hpp)
   std::vector<BodyInfo> local_bodies;        // the bodies' owned rows on this rank
+  NonlocalAverage nonlocal;                  // bodies with a damage length (nonlocal_average.hpp)
+  std::vector<double> q_bar;                 // its averaged damage drivers, by owned row
 
   Impl(const Case& c, double h_)
       : kernel(c.numerics.kernel, h_),
@@ -62,6 +65,9 @@ Simulation::Simulation(const Case& c, parallel::Communicator comm) : comm_(comm)
   global_particles_ = store_.n_owned;
   const double h = case_.numerics.h_over_spacing * case_.scene.spacing;
   impl_ = std::make_unique<Impl>(case_, h);
+  std::vector<double> lengths;
+  for (const Material& m : materials_) lengths.push_back(m.damage_length());
+  impl_->nonlocal = NonlocalAverage(std::move(lengths));
   impl_->start = store_;
   impl_->local_bodies = bodies_;
   if (!comm_.serial()) impl_->domain = std::make_unique<parallel::Domain>(comm_);
@@ -135,6 +141,7 @@ PointState gather(const ParticleStore& s, std::size_t k) {
     p.dP = s.dP[k];
     p.sig_e = s.sig_e[k];
     p.sig_e_prev = s.sig_e_prev[k];
+    p.damage_driver = s.damage_driver[k];
   }
   if (s.has_temperature) p.temperature = s.temperature[k];
   return p;
@@ -154,6 +161,7 @@ void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
     s.dP[k] = p.dP;
     s.sig_e[k] = p.sig_e;
     s.sig_e_prev[k] = p.sig_e_prev;
+    s.damage_driver[k] = p.damage_driver;
   }
   if (s.has_temperature) s.temperature[k] = p.temperature;
 }
@@ -161,13 +169,15 @@ void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
 /// Advance the owned particles from the committed state `n` by `dt` with the rates `r`
 /// (evaluated at the stage state held in `s`): velocity, energy, Padé density, and the
 /// constitutive update on the new state (method.md §8). Positions are set by the caller.
+/// `q_bar`: the averaged damage drivers of the owned rows (nonlocal damage), or null.
 void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
                    const std::vector<Material>& mats, const std::vector<BodyInfo>& bodies,
-                   Jh2Update mode) {
+                   Jh2Update mode, const std::vector<double>* q_bar) {
   std::exception_ptr error;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Material& m = mats[b];
     const std::size_t k0 = bodies[b].first, k1 = k0 + bodies[b].count;
+    const bool nonlocal = q_bar && m.damage_length() > 0.0;
 #pragma omp parallel for schedule(static)
     for (std::size_t k = k0; k < k1; ++k) {
       const double eps = -dt * r.drho[k] / s.rho[k];  // ε from the stage state's ρ
@@ -184,7 +194,8 @@ void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
       // OpenMP region: keep the first and rethrow after it.
       try {
         PointState out;
-        m.update(gather(n, k), r.strain_rate(k), dt, rho, e, mode, out);
+        m.update(gather(n, k), r.strain_rate(k), dt, rho, e, mode, out,
+                 nonlocal ? std::optional<double>((*q_bar)[k]) : std::nullopt);
         scatter(s, k, out);
         s.cL[k] = m.longitudinal_speed(rho, e);
         s.cS[k] = m.shear_speed(rho);
@@ -227,10 +238,13 @@ void Simulation::advance(double max_dt) {
       const std::vector<std::int32_t>& listed = im.stage.neighbours().count;
       std::vector<std::int64_t> costs(s.n_owned);
       for (std::size_t k = 0; k < s.n_owned; ++k) costs[k] = parallel::particle_cost(k < listed.size() ? listed[k] : 0);
-      dom->rebalance(s, cutoff, im.schedule.builds() > 0 ? &costs : nullptr);
+      // The halo also holds the nonlocal average's neighbours (within ℓ + skin).
+      const double range = im.nonlocal.active() ? std::max(cutoff, im.nonlocal.reach() + skin) : cutoff;
+      dom->rebalance(s, range, im.schedule.builds() > 0 ? &costs : nullptr);
       find_local_bodies(s, bodies_, im.local_bodies);
     }
     im.stage.rebuild(s, time_, cutoff);
+    im.nonlocal.rebuild(s, skin);
     im.schedule.built(s, time_, skin);
   }
   const std::size_t no = s.n_owned;
@@ -244,6 +258,8 @@ void Simulation::advance(double max_dt) {
 
   // Stage 1: rates at tⁿ.
   refresh_halo();
+  // The nonlocal damage drivers of the committed state, averaged once for both stages.
+  if (im.nonlocal.active()) im.nonlocal.average(s, im.q_bar);
   im.stage.evaluate(s, time_, im.rates, halo_gradients, &profile_);
   clock = PhaseClock();
 
@@ -281,7 +297,8 @@ void Simulation::advance(double max_dt) {
   auto update = [&](double span) {
     parallel::Agreed failed;
     try {
-      advance_state(s, n, im.rates, span, materials_, im.local_bodies, case_.numerics.jh2_update);
+      advance_state(s, n, im.rates, span, materials_, im.local_bodies, case_.numerics.jh2_update,
+                    im.nonlocal.active() ? &im.q_bar : nullptr);
     } catch (const std::exception& ex) {
       failed = {true, comm_.rank(), ex.what(), "", "", 0.0};
     }
