@@ -21,6 +21,7 @@ const char* carrier_name(Carrier c) {
     case Carrier::plastic: return "plastic";
     case Carrier::damage: return "damage";
     case Carrier::thermal: return "thermal";
+    case Carrier::nonlocal: return "nonlocal";
   }
   return "?";
 }

@@ -32,6 +32,7 @@ ParticleStore lattice(int n, int m, double dx, Q q, std::int32_t body = 0, doubl
   s.has_damage = true;
   s.has_deviator = true;
   s.has_plastic = true;
+  s.has_nonlocal = true;
   s.resize_owned(static_cast<std::size_t>(n * m));
   std::size_t k = 0;
   for (int j = 0; j < m; ++j)

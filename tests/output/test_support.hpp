@@ -58,6 +58,7 @@ inline ParticleStore hand_filled_store(std::size_t n, bool deviator, bool damage
   s.has_plastic = damage;
   s.has_damage = damage;
   s.has_temperature = damage;  // with `damage`, every registry field is carried
+  s.has_nonlocal = damage;
   s.resize_owned(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double k = static_cast<double>(i);
@@ -84,6 +85,7 @@ inline ParticleStore hand_filled_store(std::size_t n, bool deviator, bool damage
       s.sig_e[i] = 5e8 + k;
       s.sig_e_prev[i] = 4e8 + k;
       s.temperature[i] = 294 + k;
+      s.damage_driver[i] = 2e3 * k;
     }
     s.body[i] = static_cast<std::int32_t>(i % 2);
     s.id[i] = static_cast<std::int32_t>(100 + i);

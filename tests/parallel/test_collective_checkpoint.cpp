@@ -65,7 +65,7 @@ class SharedDir {
 /// n particles, ids 0 … n − 1, every registry field carried, values distinct per field and row.
 ParticleStore whole_scene(std::size_t n) {
   ParticleStore s;
-  s.has_deviator = s.has_plastic = s.has_damage = s.has_temperature = true;
+  s.has_deviator = s.has_plastic = s.has_damage = s.has_temperature = s.has_nonlocal = true;
   s.resize_owned(n);
   int field = 0;
   for (const StoreField& f : kStoreFields) {

@@ -197,6 +197,7 @@ void write_content(Writer& w, hid_t root, const ParticleStore& s, double time,
   attr_scalar(w, root, "has_plastic", s.has_plastic ? 1 : 0, H5T_NATIVE_INT);
   attr_scalar(w, root, "has_damage", s.has_damage ? 1 : 0, H5T_NATIVE_INT);
   attr_scalar(w, root, "has_temperature", s.has_temperature ? 1 : 0, H5T_NATIVE_INT);
+  attr_scalar(w, root, "has_nonlocal", s.has_nonlocal ? 1 : 0, H5T_NATIVE_INT);
   {
     H5 type(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(type.get(), case_toml.size() + 1);
@@ -363,17 +364,14 @@ Checkpoint read_checkpoint(const fs::path& path) {
   // Written since Johnson–Cook bodies carry a temperature; absent in older files: none.
   s.has_temperature = has_attr(root, "has_temperature") &&
                       read_attr<int>(root, "has_temperature", H5T_NATIVE_INT, path) != 0;
+  // Written since nonlocal damage exists; absent in older files: none.
+  s.has_nonlocal = has_attr(root, "has_nonlocal") &&
+                   read_attr<int>(root, "has_nonlocal", H5T_NATIVE_INT, path) != 0;
   H5 g(H5Gopen2(root, "particles", H5P_DEFAULT), H5Gclose);
   if (!g.ok()) bad(path, "missing group particles");
   for (const StoreField& f : kStoreFields) {
     if (!f.state || !s.carries(f.carrier)) continue;
     const std::string name(f.name);
-    // The damage driver is written since nonlocal damage exists; older files have none, and
-    // their runs were local, where nothing reads it: zero.
-    if (f.name == "damage_driver" && H5Lexists(g.get(), name.c_str(), H5P_DEFAULT) <= 0) {
-      (s.*(f.member)).assign(n, 0.0);
-      continue;
-    }
     s.*(f.member) = read_dataset<double>(g.get(), name.c_str(), n, H5T_NATIVE_DOUBLE, path);
   }
   for (const IdentityField& f : kIdentityFields) {

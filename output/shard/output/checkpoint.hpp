@@ -4,15 +4,16 @@
 // Layout (h5dump-readable):
 //   /                     attributes: format = "shard-checkpoint", format_version = 1,
 //                         shard_version, time [s], step, dt [s], geometry,
-//                         n_owned, has_deviator, has_plastic, has_damage, has_temperature
-//                         (0/1; has_temperature absent in older files = 0)
+//                         n_owned, has_deviator, has_plastic, has_damage, has_temperature,
+//                         has_nonlocal (0/1; has_temperature, has_nonlocal absent in older
+//                         files = 0)
 //   /case_toml            scalar string: the case as run (Case::as_run_toml)
 //   /particles/<field>    1-D dataset, n_owned entries, attribute "units" (string):
 //                         every state field of the registry the store carries
 //                         (particles/field_registry.hpp: x y vx vy mass rho e P cL cS,
 //                         sxx syy sxy szz with has_deviator, eps_p with has_plastic,
 //                         D dP sig_e sig_e_prev with has_damage, temperature with
-//                         has_temperature), and body, id.
+//                         has_temperature, damage_driver with has_nonlocal), and body, id.
 // Images and halo copies are not stored: they are rebuilt from the owned particles.
 // Rows are in id order, whoever writes them. Written to a temporary name and renamed
 // (atomic_file.hpp).

@@ -32,6 +32,7 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& cp) {
   if (c.has_deviator != s.has_deviator) mismatch("deviatoric stress present in one and not the other");
   if (c.has_damage != s.has_damage) mismatch("damage state present in one and not the other");
   if (c.has_temperature != s.has_temperature) mismatch("temperature present in one and not the other");
+  if (c.has_nonlocal != s.has_nonlocal) mismatch("nonlocal damage present in one and not the other");
   // Particles may have been reordered since t = 0 (ids are stable): match bodies by id.
   const std::size_t n = s.n_owned;
   std::int32_t max_id = -1;

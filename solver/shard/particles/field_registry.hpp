@@ -60,7 +60,7 @@ inline constexpr StoreField kStoreFields[] = {
     {"dP", &ParticleStore::dP, "Pa", Carrier::damage, true, false, "JH-2 bulking pressure ΔP"},
     {"sig_e", &ParticleStore::sig_e, "Pa", Carrier::damage, true, false, "JH-2 post-return equivalent stress of the last step"},
     {"sig_e_prev", &ParticleStore::sig_e_prev, "Pa", Carrier::damage, true, false, "JH-2 equivalent stress of the step before"},
-    {"damage_driver", &ParticleStore::damage_driver, "1/s", Carrier::damage, true, true, "JH-2 plastic strain rate of the last step, the nonlocal damage driver (read on neighbours by the nonlocal average)"},
+    {"damage_driver", &ParticleStore::damage_driver, "1/s", Carrier::nonlocal, true, true, "JH-2 plastic strain rate of the last step, the nonlocal damage driver (read on neighbours by the nonlocal average)"},
     {"temperature", &ParticleStore::temperature, "K", Carrier::thermal, true, false, "temperature (Johnson–Cook adiabatic heating)"},
 };
 
@@ -184,7 +184,7 @@ inline constexpr OutputField kOutputFields[] = {
      "shear sound speed c_S", "", output_fill::shear_sound_speed},
     {"temperature", 1, OutputType::float64, "K", Carrier::thermal, false,
      "temperature (Johnson–Cook bodies; 0 elsewhere)", "", output_fill::temperature},
-    {"damage_driver", 1, OutputType::float64, "1/s", Carrier::damage, false,
+    {"damage_driver", 1, OutputType::float64, "1/s", Carrier::nonlocal, false,
      "JH-2 plastic strain rate of the last step: the nonlocal damage driver (0 in local runs)",
      "", output_fill::damage_driver},
 };

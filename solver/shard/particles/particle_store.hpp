@@ -18,7 +18,8 @@ enum class Carrier : std::uint8_t {
   strength,  // bodies with a deviator (any strength model but "none")
   plastic,   // bodies whose strength model yields (von Mises, JH-2, Johnson–Cook): plastic strain
   damage,    // brittle bodies (JH-2) and Johnson–Cook bodies with failure
-  thermal    // bodies that carry a temperature (Johnson–Cook: adiabatic heating)
+  thermal,   // bodies that carry a temperature (Johnson–Cook: adiabatic heating)
+  nonlocal   // bodies with nonlocal damage (JH-2 with a damage_length): the damage driver
 };
 
 struct ParticleStore {
@@ -37,7 +38,9 @@ struct ParticleStore {
   // --- plastic strain (Carrier::plastic)
   std::vector<double> eps_p;
   // --- JH-2 damage state (Carrier::damage)
-  std::vector<double> D, dP, sig_e, sig_e_prev, damage_driver;
+  std::vector<double> D, dP, sig_e, sig_e_prev;
+  // --- nonlocal damage driver, 1/s (Carrier::nonlocal)
+  std::vector<double> damage_driver;
   // --- temperature, K (Carrier::thermal)
   std::vector<double> temperature;
   // --- identity
@@ -49,6 +52,7 @@ struct ParticleStore {
   bool has_plastic = false;   // carries Carrier::plastic
   bool has_damage = false;    // carries Carrier::damage
   bool has_temperature = false;  // carries Carrier::thermal
+  bool has_nonlocal = false;     // carries Carrier::nonlocal
 
   bool carries(Carrier c) const {
     switch (c) {
@@ -57,6 +61,7 @@ struct ParticleStore {
       case Carrier::plastic: return has_plastic;
       case Carrier::damage: return has_damage;
       case Carrier::thermal: return has_temperature;
+      case Carrier::nonlocal: return has_nonlocal;
     }
     return false;
   }
@@ -79,6 +84,7 @@ struct ParticleStore {
     has_plastic = other.has_plastic;
     has_damage = other.has_damage;
     has_temperature = other.has_temperature;
+    has_nonlocal = other.has_nonlocal;
   }
   /// Bytes held by the arrays (for `shard check` and the benchmark).
   std::size_t bytes() const;

@@ -20,11 +20,13 @@ void build_particles(const Case& c, const std::vector<Material>& materials, Part
   s.has_plastic = false;
   s.has_damage = false;
   s.has_temperature = false;
+  s.has_nonlocal = false;
   for (const Material& m : materials) {
     s.has_deviator = s.has_deviator || m.has_deviator();
     s.has_plastic = s.has_plastic || m.has_return_mapping();
     s.has_damage = s.has_damage || m.has_damage();
     s.has_temperature = s.has_temperature || m.has_temperature();
+    s.has_nonlocal = s.has_nonlocal || m.damage_length() > 0.0;
   }
   std::vector<std::vector<LatticePoint>> pts;
   std::size_t total = 0;

@@ -141,8 +141,8 @@ PointState gather(const ParticleStore& s, std::size_t k) {
     p.dP = s.dP[k];
     p.sig_e = s.sig_e[k];
     p.sig_e_prev = s.sig_e_prev[k];
-    p.damage_driver = s.damage_driver[k];
   }
+  if (s.has_nonlocal) p.damage_driver = s.damage_driver[k];
   if (s.has_temperature) p.temperature = s.temperature[k];
   return p;
 }
@@ -161,8 +161,8 @@ void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
     s.dP[k] = p.dP;
     s.sig_e[k] = p.sig_e;
     s.sig_e_prev[k] = p.sig_e_prev;
-    s.damage_driver[k] = p.damage_driver;
   }
+  if (s.has_nonlocal) s.damage_driver[k] = p.damage_driver;
   if (s.has_temperature) s.temperature[k] = p.temperature;
 }
 
