@@ -317,13 +317,14 @@ SHARD_INLINE auto contact_holds(const PairParticle<R>& a, const PairParticle<R>&
 
 /// A contact partner's velocity as a's gradient stencil takes it (gradient_pass.cpp, the
 /// partner pass): b's velocity less the slip between the two sides,
-///     v_b − s T,   s = minmod(contact_slip, (v_b − v_a)·T)      (frictionless_contact.hpp),
+///     v_b − s T,   s = minmod(shear_free_slip, (v_b − v_a)·T)      (frictionless_contact.hpp),
 /// with the interface normal N from the rows' colour gradients as the pair pass takes it and
 /// the first-pass (one-sided) velocity gradients of both rows. A smooth field across the contact
-/// (a plane wave along a wall, a body against its mirror image) keeps all of b's velocity but
-/// an O(|d|²) part; two bodies sliding at V lose the jump V, so the slip does not enter a's
-/// velocity gradient (no shear rate, no friction through the deviator). s T does not depend on
-/// the sign of N.
+/// (a plane wave along a wall, a body against its mirror image) keeps b's velocity but the
+/// remainder of the trapezoidal rule along T; two bodies sliding at V lose the jump V, so the
+/// slip does not enter a's velocity gradient (no shear rate, no friction through the
+/// deviator). Own images and other bodies are treated alike, so a body on a free-slip wall
+/// still sees what it would see facing its mirrored twin. s T does not depend on the sign of N.
 template <class R>
 SHARD_INLINE void slip_free_velocity(const PairParticle<R>& a, const PairParticle<R>& b, R dx, R dy, R nx, R ny,
                                      R& vx, R& vy) {
@@ -335,7 +336,7 @@ SHARD_INLINE void slip_free_velocity(const PairParticle<R>& a, const PairParticl
   const R jump = (b.vx - a.vx) * Tx + (b.vy - a.vy) * Ty;
   const R ga[4] = {a.g[G::vxx], a.g[G::vxy], a.g[G::vyx], a.g[G::vyy]};
   const R gb[4] = {b.g[G::vxx], b.g[G::vxy], b.g[G::vyx], b.g[G::vyy]};
-  const R s = Minmod::limit(frictionless::contact_slip(a.vx, a.vy, b.vx, b.vy, ga, gb, dx, dy, Nx, Ny), jump);
+  const R s = Minmod::limit(frictionless::shear_free_slip(a.vx, a.vy, b.vx, b.vy, ga, gb, dx, dy, Nx, Ny), jump);
   vx = b.vx - s * Tx;
   vy = b.vy - s * Ty;
 }
