@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "rate_probe.hpp"
@@ -26,14 +27,21 @@ using namespace shard::testing;
 /// plane-slot normals) and a symmetry plane (images, corners), random velocities and
 /// stresses, and failed particles (no-tension rule). `one_material`: both bodies of one
 /// material, so the partner pass (gradient_pass.cpp) also reaches across the body contact,
-/// not only across the free-slip wall.
-BuiltScene busy_scene(Geometry g, Reconstruction recon, double artificial = 0.0, bool one_material = false) {
+/// not only across the free-slip wall. `split`: the right body as two bodies (y below and
+/// above 5 Δ), so rows where the interfaces meet have per-body colour slots.
+BuiltScene busy_scene(Geometry g, Reconstruction recon, double artificial = 0.0, bool one_material = false,
+                      bool split = false) {
   const double dx = 1e-4;
   Case c = base_case(g, dx, 1e-6, {elastic_material("a"), elastic_material("b")});
   c.numerics.reconstruction = recon;
   c.numerics.artificial_stress = artificial;
   c.bodies.push_back(rectangle("left", "a", -12 * dx, 0, 0, 10 * dx, Vec2(50, 0)));
-  c.bodies.push_back(rectangle("right", one_material ? "a" : "b", 0, 9 * dx, 0, 10 * dx));
+  if (split) {
+    c.bodies.push_back(rectangle("right_lo", one_material ? "a" : "b", 0, 9 * dx, 0, 5 * dx));
+    c.bodies.push_back(rectangle("right_hi", one_material ? "a" : "b", 0, 9 * dx, 5 * dx, 10 * dx));
+  } else {
+    c.bodies.push_back(rectangle("right", one_material ? "a" : "b", 0, 9 * dx, 0, 10 * dx));
+  }
   if (g == Geometry::planar) c.walls.push_back(wall(Vec2(0, 1), Vec2(0, 0), true, false));
   c.walls.push_back(wall(Vec2(0, -1), Vec2(0, 10 * dx), true, true));
   BuiltScene b = build(c);
@@ -74,6 +82,7 @@ struct Variant {
   Reconstruction recon;
   double artificial;
   bool one_material = false;
+  bool split = false;
 };
 const Variant kVariants[] = {{Geometry::planar, Reconstruction::muscl, 0.0},
                              {Geometry::planar, Reconstruction::first_order, 0.0},
@@ -81,7 +90,9 @@ const Variant kVariants[] = {{Geometry::planar, Reconstruction::muscl, 0.0},
                              {Geometry::axisymmetric, Reconstruction::muscl, 0.0},
                              {Geometry::planar, Reconstruction::muscl, 0.0, true},
                              {Geometry::planar, Reconstruction::first_order, 0.0, true},
-                             {Geometry::axisymmetric, Reconstruction::muscl, 0.0, true}};
+                             {Geometry::axisymmetric, Reconstruction::muscl, 0.0, true},
+                             {Geometry::planar, Reconstruction::muscl, 0.0, true, true},
+                             {Geometry::axisymmetric, Reconstruction::muscl, 0.0, true, true}};
 
 // The busy scene exercises the frictionless contacts (frictionless_contact.hpp) with both
 // kinds of interface normal: rows next to the other body have a body-slot colour gradient,
@@ -114,6 +125,42 @@ TEST(PairPasses, TheBusySceneHasBothKindsOfInterfaceNormal) {
   EXPECT_GT(plane, 20);
 }
 
+// Where the left body meets both halves of a split right body, rows have per-body colour
+// slots (PairInputs::body_colour, frictionless::interface_colour): a left-body row sees both
+// halves on one side, so each slot is their sum, i.e. its body-slot colour gradient (to
+// round-off: summed per body, then added); a right-body row at the junction has one slot for
+// the left body and one for the other half.
+TEST(PairPasses, RowsWhereInterfacesMeetHaveAColourPerBody) {
+  BuiltScene b = busy_scene(Geometry::planar, Reconstruction::muscl, 0.0, true, true);
+  const double h = b.c.numerics.h_over_spacing * b.c.scene.spacing;
+  const Kernel kernel(b.c.numerics.kernel, h);
+  RateStage stage(interaction_options(b.c), kernel, b.c.scene.geometry, b.c.walls);
+  stage.rebuild(b.s, 0.0, kernel.support() * 1.1);
+  Rates r;
+  stage.evaluate(b.s, 0.0, r);
+  const PairInputs& t = stage.inputs();
+  constexpr auto S = static_cast<std::size_t>(PairInputs::kSlotDoubles);
+  int left = 0, right = 0;
+  for (std::size_t k = 0; k < t.n_owned; ++k) {
+    const double* slot = &t.body_colour[S * k];
+    if (slot[0] < 0.0) continue;
+    ASSERT_GE(slot[3], 0.0) << k;  // never a single slot
+    if (b.s.body[k] == 0) {
+      ++left;
+      const double cx = t.rows[k].g[PairInputs::colour_x], cy = t.rows[k].g[PairInputs::colour_y];
+      for (int q = 0; q < 2; ++q) {
+        EXPECT_NEAR(slot[3 * q + 1], cx, 1e-12 * std::fabs(cx)) << k;
+        EXPECT_NEAR(slot[3 * q + 2], cy, 1e-12 * std::fabs(cx)) << k;
+      }
+    } else {
+      ++right;
+      EXPECT_TRUE(slot[0] == 0.0 || slot[3] == 0.0) << k;  // the left body is one of them
+    }
+  }
+  EXPECT_GT(left, 4);
+  EXPECT_GT(right, 4);
+}
+
 // The partner pass (gradient_pass.cpp) revisits only the rows with a sliding neighbour: with
 // the bodies of one material and a free-slip wall, those rows' gradients change (their
 // stencils now reach across the contact), every other row's are the same bits as without it.
@@ -144,7 +191,7 @@ TEST(PairPasses, ThePartnerPassRevisitsOnlyTheRowsAtContacts) {
 
 TEST(PairPasses, SimdAgreesWithTheScalarReferenceBitwise) {
   for (const Variant& v : kVariants) {
-    BuiltScene b = busy_scene(v.g, v.recon, v.artificial, v.one_material);
+    BuiltScene b = busy_scene(v.g, v.recon, v.artificial, v.one_material, v.split);
     const Rates simd = evaluate(b, PassWidth::simd);
     const Rates scalar = evaluate(b, PassWidth::scalar);
     expect_same_rates(simd, scalar);
@@ -154,7 +201,7 @@ TEST(PairPasses, SimdAgreesWithTheScalarReferenceBitwise) {
 TEST(PairPasses, OneAndTwoThreadsGiveTheSameBits) {
   const int before = omp_get_max_threads();
   for (const Variant& v : kVariants) {
-    BuiltScene b = busy_scene(v.g, v.recon, v.artificial, v.one_material);
+    BuiltScene b = busy_scene(v.g, v.recon, v.artificial, v.one_material, v.split);
     omp_set_num_threads(1);
     const Rates one = evaluate(b);
     omp_set_num_threads(2);
@@ -205,7 +252,7 @@ TEST(PairPasses, AListTooLongToCompactGivesTheSameBits) {
 // of halo rows near the walls included). Its rates must equal the whole scene's.
 TEST(PairPasses, HaloCopiesGiveTheWholeSceneRates) {
   for (const Variant& v : kVariants) {
-    BuiltScene whole = busy_scene(v.g, v.recon, v.artificial, v.one_material);
+    BuiltScene whole = busy_scene(v.g, v.recon, v.artificial, v.one_material, v.split);
     const double h = whole.c.numerics.h_over_spacing * whole.c.scene.spacing;
     const Kernel kernel(whole.c.numerics.kernel, h);
     const double cutoff = kernel.support() * 1.1;
@@ -215,11 +262,12 @@ TEST(PairPasses, HaloCopiesGiveTheWholeSceneRates) {
     // the halo rows as they are then (after the gradient pass; after the partner pass).
     struct Snapshot {
       std::vector<PairRow> rows;
-      std::vector<double> plane_colour;
+      std::vector<double> plane_colour, body_colour;
     };
     std::vector<Snapshot> at_call;
     Rates all;
-    full.evaluate(whole.s, 0.0, all, [&](PairInputs& t) { at_call.push_back({t.rows, t.plane_colour}); });
+    full.evaluate(whole.s, 0.0, all,
+                  [&](PairInputs& t) { at_call.push_back({t.rows, t.plane_colour, t.body_colour}); });
     ASSERT_EQ(at_call.size(), interaction_options(whole.c).body_material.empty() ? 1u : 2u);
 
     // Domain: owned = the left body, halo = the right body (their global ids kept).
@@ -239,7 +287,7 @@ TEST(PairPasses, HaloCopiesGiveTheWholeSceneRates) {
     RateStage part(interaction_options(whole.c), kernel, whole.c.scene.geometry, whole.c.walls);
     part.rebuild(dom, 0.0, cutoff);
     // The owner's gradients of the halo rows, as an exchange would bring them (the corrected
-    // gradients and both colour gradients of the frictionless contacts), at each call.
+    // gradients and the colour gradients of the frictionless contacts), at each call.
     std::size_t call = 0;
     auto halo_gradients = [&](PairInputs& t) {
       ASSERT_LT(call, at_call.size());
@@ -249,6 +297,9 @@ TEST(PairPasses, HaloCopiesGiveTheWholeSceneRates) {
           t.rows[dom.n_owned + q].g[f] = from.rows[halo_rows[q]].g[f];
         for (std::size_t f = 0; f < 2; ++f)
           t.plane_colour[2 * (dom.n_owned + q) + f] = from.plane_colour[2 * halo_rows[q] + f];
+        constexpr auto SD = static_cast<std::size_t>(PairInputs::kSlotDoubles);
+        for (std::size_t f = 0; f < SD; ++f)
+          t.body_colour[SD * (dom.n_owned + q) + f] = from.body_colour[SD * halo_rows[q] + f];
       }
     };
     Rates mine;

@@ -173,6 +173,13 @@ void Images::fill_gradients(PairInputs& t) const {
     const Vec2 pg = m.R * Vec2(t.plane_colour[2 * s], t.plane_colour[2 * s + 1]);
     t.plane_colour[2 * k] = pg.x();
     t.plane_colour[2 * k + 1] = pg.y();
+    constexpr auto S = static_cast<std::size_t>(PairInputs::kSlotDoubles);
+    for (std::size_t q = 0; q < S; q += 3) {  // per-body slots: the body, its colour mapped
+      const Vec2 bc = m.R * Vec2(t.body_colour[S * s + q + 1], t.body_colour[S * s + q + 2]);
+      t.body_colour[S * k + q] = t.body_colour[S * s + q];
+      t.body_colour[S * k + q + 1] = bc.x();
+      t.body_colour[S * k + q + 2] = bc.y();
+    }
     // σ_g(x_g) = R σ(x_s) Rᵀ with x_s = Rᵀ (x_g − b): ∂σ_g/∂x_g,b = R (∂σ/∂x_s,c Rᵀ_cb) Rᵀ.
     Mat2 dS[2];
     for (int c = 0; c < 2; ++c) {

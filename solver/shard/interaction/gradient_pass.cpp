@@ -192,12 +192,14 @@ void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, co
         if (!own_wall && !(simd::any(cs.body) && mat >= 0 && material_of(b.body) == mat)) continue;
         const R nx = dx / r, ny = dy / r;
         if (!simd::any(contact_holds(a, b, nx, ny))) continue;
+        PairParticle<R> a_body = a;  // the colour gradients of this pair of bodies
+        if (!own_wall) pair_gather::take_body_colours<1>(t, &self, idx, a.body != b.body, a_body, b);
         if (own_wall) {
           b.g[G::colour_x] = R(t.plane_colour[2 * static_cast<std::size_t>(*idx)]);
           b.g[G::colour_y] = R(t.plane_colour[2 * static_cast<std::size_t>(*idx) + 1]);
         }
         R vx, vy;
-        slip_free_velocity(own_wall ? a_plane : a, b, dx, dy, nx, ny, vx, vy);
+        slip_free_velocity(own_wall ? a_plane : a_body, b, dx, dy, nx, ny, vx, vy);
         b.vx = vx;
         b.vy = vy;
         any = true;
@@ -218,6 +220,57 @@ void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, co
     const std::size_t i = list[q];
     for (int k = 0; k < G::kFieldGrads; ++k) t.rows[i].g[k] = grads[q * G::kFieldGrads + static_cast<std::size_t>(k)];
     t.grad_valid[i] = valid[q];
+  }
+}
+
+// The per-body colour slots (PairInputs::body_colour) of the owned rows: where a row flagged
+// by the gradient pass has more than one other body within its support, for each of them
+// (the first kBodySlots in key order; a further one keeps the body-slot colour) the colour
+// gradient of its contacts with that body (frictionless::interface_colour); empty slots
+// elsewhere. Scalar, one row at a time in its list's key order: the same bits for any width,
+// thread count or split.
+void body_colours(PairInputs& t, const NeighbourList& nl, const Kernel& kern) {
+  using R = simd::Pack<1>;
+  constexpr int B = NeighbourList::kBlock, K = PairInputs::kBodySlots;
+  constexpr auto S = static_cast<std::size_t>(PairInputs::kSlotDoubles);
+  const double support2 = kern.support() * kern.support();
+  const pair_gather::Reads reads{};
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < t.n_owned; ++i) {
+    double* out = &t.body_colour[S * i];
+    for (int q = 0; q < K; ++q) {
+      out[3 * q] = -1.0;
+      out[3 * q + 1] = out[3 * q + 2] = 0.0;
+    }
+    if (!t.foreign[i]) continue;
+    const auto self = static_cast<std::int32_t>(i);
+    const PairParticle<R> a = pair_gather::rows<1>(t, &self, reads);
+    double body[K], cx[K] = {}, cy[K] = {};
+    int n = 0;
+    const std::size_t blk = i / B, lane = i % B;
+    const std::int32_t* idx = &nl.index[nl.offset[blk] + lane];
+    for (int s = 0; s < nl.slots[blk]; ++s, idx += B) {
+      const PairParticle<R> b = pair_gather::rows<1>(t, idx, reads);
+      const R dx = b.bx + (b.px - a.px), dy = b.by + (b.py - a.py);  // pair_inputs.hpp
+      const R r2 = dx * dx + dy * dy;
+      const double bb = b.body.lane(0);
+      if (!(r2.lane(0) < support2) || bb == a.body.lane(0)) continue;
+      int k = 0;
+      while (k < n && body[k] != bb) ++k;
+      if (k == n) {
+        if (n == K) continue;
+        body[n++] = bb;
+      }
+      const R r = simd::sqrt(r2);
+      const R wr = kern.abs_derivative(r) / r;
+      cx[k] += (b.vol * (wr * dx)).lane(0);  // V_b ∇_a W, as the body slot sums it
+      cy[k] += (b.vol * (wr * dy)).lane(0);
+    }
+    if (n < 2) continue;
+    for (int k = 0; k < n; ++k) {
+      out[3 * k] = body[k];
+      frictionless::interface_colour(cx, cy, n, k, out[3 * k + 1], out[3 * k + 2]);
+    }
   }
 }
 
@@ -260,6 +313,7 @@ void InteractionDriver::gradients(PairInputs& t, const NeighbourList& nl, Active
     gradient_pass_colour<5>(t, nl, kernel_, width_, act);
   else
     gradient_pass_colour<2>(t, nl, kernel_, width_, act);
+  if (t.colour) body_colours(t, nl, kernel_);
 }
 
 }  // namespace shard

@@ -53,6 +53,40 @@ SHARD_INLINE PairParticle<simd::Pack<W>> rows(const PairInputs& t, const std::in
   return p;
 }
 
+/// Contacts between bodies where a row has per-body colour slots (PairInputs::body_colour):
+/// each side of the lanes in `cross` takes, in place of its body-slot colour gradient, its
+/// slot for the other side's body if it has one (frictionless::interface_colour). `ia`, `ib`:
+/// the rows of the two sides, lane by lane.
+template <int W>
+SHARD_INLINE void take_body_colours(const PairInputs& t, const std::int32_t* ia, const std::int32_t* ib,
+                                    decltype(simd::Pack<W>(0.0) == simd::Pack<W>(0.0)) cross,
+                                    PairParticle<simd::Pack<W>>& a, PairParticle<simd::Pack<W>>& b) {
+  using R = simd::Pack<W>;
+  using G = PairInputs;
+  constexpr auto S = static_cast<std::size_t>(PairInputs::kSlotDoubles);
+  double c[4][W];  // a x, a y, b x, b y
+  for (int l = 0; l < W; ++l) {
+    c[0][l] = a.g[G::colour_x].lane(l);
+    c[1][l] = a.g[G::colour_y].lane(l);
+    c[2][l] = b.g[G::colour_x].lane(l);
+    c[3][l] = b.g[G::colour_y].lane(l);
+  }
+  for (int bits = cross.bits(), l = 0; bits; bits >>= 1, ++l) {
+    if (!(bits & 1)) continue;
+    const double body_a = a.body.lane(l), body_b = b.body.lane(l);
+    const double* sa = &t.body_colour[S * static_cast<std::size_t>(ia[l])];
+    const double* sb = &t.body_colour[S * static_cast<std::size_t>(ib[l])];
+    for (int q = 0; q < PairInputs::kBodySlots; ++q) {
+      if (sa[3 * q] == body_b) c[0][l] = sa[3 * q + 1], c[1][l] = sa[3 * q + 2];
+      if (sb[3 * q] == body_a) c[2][l] = sb[3 * q + 1], c[3][l] = sb[3 * q + 2];
+    }
+  }
+  a.g[G::colour_x] = R::load(c[0]);
+  a.g[G::colour_y] = R::load(c[1]);
+  b.g[G::colour_x] = R::load(c[2]);
+  b.g[G::colour_y] = R::load(c[3]);
+}
+
 /// W consecutive rows from `first` (a block's owned particles).
 template <int W>
 SHARD_INLINE PairParticle<simd::Pack<W>> consecutive(const PairInputs& t, std::size_t first, Reads r) {

@@ -79,6 +79,13 @@ struct PairInputs {
   /// (see Grad), for the contacts of a body with its own images there. Owned rows from the
   /// gradient pass, images mapped from their source, halo rows from their owner — like g.
   std::vector<double> plane_colour;
+  /// Per row, kBodySlots slots of (body, c_x, c_y): where a row has more than one other body
+  /// within its support (where an interface meets another), the colour gradient it takes for
+  /// its contacts with each of them (frictionless::interface_colour); body −1 marks an empty
+  /// slot, and a row with at most one other body has none (its body-slot colour is then that
+  /// body's). Owned rows from the gradient pass, images mapped, halo rows from their owner.
+  static constexpr int kBodySlots = 3, kSlotDoubles = 3 * kBodySlots;
+  std::vector<double> body_colour;
   std::vector<std::int32_t> source;       // images: the local row they mirror; local: itself
   std::vector<std::int32_t> transform;    // images: transform index (images.hpp); local: 0
 

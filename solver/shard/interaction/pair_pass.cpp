@@ -84,6 +84,13 @@ void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView&
             ap.g[PairInputs::colour_x] = simd::select(own_wall, a_pcx, a.g[PairInputs::colour_x]);
             ap.g[PairInputs::colour_y] = simd::select(own_wall, a_pcy, a.g[PairInputs::colour_y]);
           }
+          // Between bodies: each side's colour for the other's body where it has several.
+          const auto cross = a.body != b.body && use;
+          if (simd::any(cross)) {
+            std::int32_t ia[W];
+            for (int l = 0; l < W; ++l) ia[l] = static_cast<std::int32_t>(i0) + l;
+            pair_gather::take_body_colours<W>(t, ia, idx, cross, ap, b);
+          }
         }
         const PairRatesT<R> c = pair_rates<Recon, kArtificial>(ap, b, dx, dy, geo, kern, R(inv_w_dx));
         acc.drho = simd::select(use, acc.drho + c.drho, acc.drho);

@@ -6,8 +6,8 @@
 // Between rebuilds the copies are refreshed from their owners:
 //   refresh_state      the registry's halo fields (field_registry.hpp), before every pass
 //                      that reads neighbours (both stages; the contact constraint);
-//   refresh_gradients  the owners' corrected and colour gradients (PairRow::g and
-//                      PairInputs::plane_colour), between the gradient
+//   refresh_gradients  the owners' corrected and colour gradients (PairRow::g,
+//                      PairInputs::plane_colour and body_colour), between the gradient
 //                      pass and the pair pass (stage.hpp's HaloGradients hook).
 // A halo row carries its owner's values bit for bit, so the pair sums of a rank are those
 // of the serial run.
