@@ -36,6 +36,7 @@
 // quantity here is the exact mirror — n_N, n_T, σ_NT, the slip and the release test are
 // invariant, the shifted u, w change sign exactly — so T*(a, b) = −T*(b, a) bit for bit
 // (tests/numerics/test_pair_kernel.cpp, the swap test).
+#include "shard/interaction/limiters.hpp"
 #include "shard/riemann/acoustic_riemann.hpp"
 #include "shard/simd/pack.hpp"
 
@@ -108,27 +109,34 @@ SHARD_INLINE R contact_slip(R vlx, R vly, R vrx, R vry, const R gl[4], const R g
   return (vrx - vlx) * Tx + (vry - vly) * Ty - (ex * Tx + ey * Ty);
 }
 
-/// Slip between two bodies as the partner pass of the gradients takes it (pair_kernel.hpp
-/// slip_free_velocity): the jump of v_T that the two sides' velocity gradients do not explain,
-/// with the normal derivative of v_T from the interface being shear-free,
-///     s = (v_r − v_l)·T − ½ Σ_sides [ (∂v_T/∂T) d_T − (∂v_N/∂T) d_N ],   d_T = d·T, d_N = d·N,
-/// since σ_NT = 0 holds on both sides of a frictionless interface, so its rate, the shear
-/// rate ∂v_T/∂N + ∂v_N/∂T, vanishes there. Why not each side's own ∂v_T/∂N (contact_slip):
-/// the partner pass reads first-pass gradients, one-sided across the interface, and a
-/// one-sided stencil's ∂v_T/∂N carries an error ∝ h ∂²v_T/∂T² — at a plane front running
-/// along the interface a spurious slip of a fair part of the jump (the 20-row strips' wall
-/// rows sat 0.5–0.8 % low with it). The tangential derivatives are centred along the
-/// interface. Two bodies sliding at V give s = V; a plane wave along the interface (v_N = 0)
-/// leaves the trapezoidal remainder of v_T along T. s T does not depend on the sign of N.
+/// Slip between two sides as the partner pass of the gradients takes it (pair_kernel.hpp
+/// slip_free_velocity): the jump of v_T that the velocity gradients do not explain, estimated
+/// from each side's gradient alone and limited,
+///     s = minmod(s_l, s_r),   s_k = (v_r − v_l)·T − [(∂v_T/∂T)_k d_T − (∂v_N/∂T)_k d_N],
+/// d_T = d·T, d_N = d·N. Two choices, both because the partner pass reads first-pass
+/// gradients, one-sided across the interface:
+///   - the normal derivative of v_T from the interface being shear-free (σ_NT = 0 on both
+///     sides, so its rate, the shear rate ∂v_T/∂N + ∂v_N/∂T, vanishes there): a one-sided
+///     stencil's own ∂v_T/∂N carries an error ∝ h ∂²v_T/∂T², at a plane front running along
+///     the interface a spurious slip of a fair part of the jump (the 20-row strips' wall rows
+///     sat 0.5–0.8 % low with it);
+///   - the two one-sided estimates, not their mean: where v_T varies along T with a monotone
+///     derivative between the two sides (a front), the jump lies between the two sides'
+///     linear predictions, so s_l and s_r differ in sign and no slip is taken; the mean
+///     (the trapezoidal rule) kept a remainder ∝ d_T³ ∂³v_T/∂T³, of the order of the jump at
+///     a front a few spacings wide.
+/// Two bodies sliding at V give s_l = s_r = V. s T does not depend on the sign of N.
 template <class R>
 SHARD_INLINE R shear_free_slip(R vlx, R vly, R vrx, R vry, const R gl[4], const R gr[4], R dx, R dy, R Nx,
                                R Ny) {
   const R Tx = -Ny, Ty = Nx;
-  const R gxx = gl[0] + gr[0], gxy = gl[1] + gr[1], gyx = gl[2] + gr[2], gyy = gl[3] + gr[3];
-  const R wx = gxx * Tx + gxy * Ty, wy = gyx * Tx + gyy * Ty;  // (∇v_l + ∇v_r) T
   const R dT = dx * Tx + dy * Ty, dN = dx * Nx + dy * Ny;
-  const R explained = R(0.5) * ((wx * Tx + wy * Ty) * dT - (wx * Nx + wy * Ny) * dN);
-  return (vrx - vlx) * Tx + (vry - vly) * Ty - explained;
+  const R jump = (vrx - vlx) * Tx + (vry - vly) * Ty;
+  auto left_over = [&](const R g[4]) {
+    const R wx = g[0] * Tx + g[1] * Ty, wy = g[2] * Tx + g[3] * Ty;  // (∇v) T
+    return jump - ((wx * Tx + wy * Ty) * dT - (wx * Nx + wy * Ny) * dN);
+  };
+  return Minmod::limit(left_over(gl), left_over(gr));
 }
 
 /// The result of the frictionless contact in the pair frame (n, t): traction on the left

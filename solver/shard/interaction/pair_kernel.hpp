@@ -320,8 +320,7 @@ SHARD_INLINE auto contact_holds(const PairParticle<R>& a, const PairParticle<R>&
 ///     v_b − s T,   s = minmod(shear_free_slip, (v_b − v_a)·T)      (frictionless_contact.hpp),
 /// with the interface normal N from the rows' colour gradients as the pair pass takes it and
 /// the first-pass (one-sided) velocity gradients of both rows. A smooth field across the contact
-/// (a plane wave along a wall, a body against its mirror image) keeps b's velocity but the
-/// remainder of the trapezoidal rule along T; two bodies sliding at V lose the jump V, so the
+/// (a plane wave along a wall, a body against its mirror image) keeps b's velocity; two bodies sliding at V lose the jump V, so the
 /// slip does not enter a's velocity gradient (no shear rate, no friction through the
 /// deviator). Own images and other bodies are treated alike, so a body on a free-slip wall
 /// still sees what it would see facing its mirrored twin. s T does not depend on the sign of N.
