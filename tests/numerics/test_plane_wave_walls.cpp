@@ -7,40 +7,40 @@
 // falling with refinement, at 5 and 20 rows, elastic and elastic–plastic, planar and a rod in
 // a free-slip tube.
 //
-// Two parts of the method make this hold: the frictionless contact in the interface frame
-// (frictionless_contact.hpp; the pair-frame rule gave −5..−13 % plateaus and 34–64 % spreads)
-// and the partner pass of the gradients (gradient_pass.cpp): a particle on a free-slip wall or
-// on a contact of one material takes its images / the other body into its gradient stencil,
-// their velocity less the slip. Without the partner pass the wall rows had one-sided stencils:
-// elastic–plastic strips were −0.8..−1.8 % on the plateau and 5.8–6.7 % off at the wall rows
-// (22–28 % in the tube), the 5-row tube 8.6 %, and the 5-row strip's error grew from Δ = 10 to
-// 5 µm (plateau −0.97 %, max 5.9 %).
+// What makes this hold (method.md "Contact SPH", "Boundaries and interfaces"):
+//   - the frictionless contact in the interface frame (frictionless_contact.hpp; the
+//     pair-frame rule gave −5..−13 % plateaus and 34–64 % spreads);
+//   - the partner pass of the gradients (gradient_pass.cpp): a particle on a free-slip wall or
+//     on a contact of one material takes its images / the other body into its gradient
+//     stencil (without it the wall rows had one-sided stencils: elastic–plastic strips −0.8..
+//     −1.8 % on the plateau and 5.8–6.7 % off at the wall rows, 22–28 % in the tube, the
+//     5-row tube 8.6 %, the 5-row strip's error growing from Δ = 10 to 5 µm);
+//   - the partners' velocity less only the slip that is there (frictionless::shear_free_slip):
+//     with the one-sided ∂v_T/∂N and the two sides' mean prediction, a front along the wall
+//     read as slip and the 20-row wall rows sat 0.5–0.8 % low (free slip spread 0.73 %, tube
+//     1.12 %);
+//   - a colour gradient per other body where interfaces meet (PairInputs::body_colour,
+//     frictionless::interface_colour): with one colour for all other bodies, the target rows
+//     where the flyer meets both halves of a split target took a normal between the impact
+//     face's and the split's, and the split target was 2.5 % off (spread 2.7–3.2 %).
 //
-// Measured with the partner pass (MUSCL; plateau 12..40 Δ behind the impact face at 60 Δ/c_L,
-// elastic–plastic 12 Δ .. 15 Δ behind the plastic front at 125 Δ/c_L; "max" = worst particle,
-// "spread" = worst column's max − min across the strip, both / |σ_exact|):
-//   elastic, free slip   5 rows    plateau −0.07 %, max 0.29 %, spread 0.33 %, arrival 0.72 Δ
-//                        20 rows   +0.05 %, max 0.48 %, spread 0.73 % (wall rows 0.5–0.8 % below
-//                                  the interior), arrival 0.67 Δ
-//   elastic, tube        5 rows    +0.08 %, max 0.46 %, spread 0.76 %, arrival 0.71 Δ
-//                        20 rows   +0.08 %, max 0.72 %, spread 1.12 %, arrival 0.67 Δ
-//   elastic–plastic, free slip and tube, 5 and 20 rows: plateau ≤ 0.03 %, max ≤ 0.11 %,
-//                        spread ≤ 0.14 %, precursor (max |σ/σ_HEL − 1| between the fronts)
-//                        0.84–1.0 % (symmetry planes: 0.76 %), plastic front 0.82–0.83 Δ/c_B
-//   symmetry planes (the reference): max ≤ 0.12 %, spread 0
-// Tolerances: the 0.5 % wherever it is met; where the measurement is above it, the
-// next bound above the measurement (1 or 1.5 %), said per case below. The precursor bound is
-// twice the symmetry-plane reference's 0.76 %: the short precursor plateau rings behind the
-// front with any wall.
-//
-// Not met: a target split into two bodies of one material along the wave (split_*). Its
-// interface carries the wave with a spread of 2.7–3.2 % (elastic; 0.7–1.2 % elastic–plastic),
-// from the corner where the flyer meets both halves: the rows there have one foreign colour
-// gradient for both other bodies (pair_inputs.hpp), so their interface normal is a blend of
-// the impact face's and the split's, and the frictionless rule removes a "σ_NT" that is the
-// wave's anisotropy; the 5-row split's front arrives 1.04 Δ late. The split cases are
-// asserted at what holds (before the partner pass the 5-row split was 19 % off, and unstable
-// at Δ = 5 µm).
+// Measured (MUSCL; plateau 12..40 Δ behind the impact face at 60 Δ/c_L, elastic–plastic
+// 12 Δ .. 15 Δ behind the plastic front at 125 Δ/c_L; "max" = worst particle of σ_xx and v_x,
+// "spread" = worst column's max − min of σ_xx across the strip, both / exact):
+//   elastic, free slip   5 rows    plateau +0.05 %, max 0.12 %, spread 0.11 %, arrival 0.66 Δ
+//                        20 rows   +0.07 %, max 0.15 %, spread 0.21 %, arrival 0.64 Δ
+//   elastic, tube        5 rows    +0.09 %, max 0.21 %, spread 0.24 %, arrival 0.66 Δ
+//                        20 rows   +0.09 %, max 0.31 %, spread 0.36 %, arrival 0.64 Δ
+//   elastic, split       5 rows    +0.00 %, max 0.14 %, spread 0.16 %, arrival 0.73 Δ
+//                        20 rows   +0.06 %, max 0.15 %, spread 0.23 %, arrival 0.65 Δ
+//   elastic–plastic, free slip, tube and split, 5 and 20 rows: plateau ≤ 0.03 %, max ≤ 0.08 %,
+//                        spread ≤ 0.07 %, precursor (max |σ/σ_HEL − 1| between the fronts)
+//                        0.78–0.89 %, plastic front 0.83–0.85 Δ/c_B
+//   symmetry planes (the reference): max ≤ 0.12 %, spread 0, precursor 0.76 %
+// Tolerances: the 0.5 % (mean, max, spread) and one spacing (arrival) in every case.
+// The precursor's plateau is short and rings behind the front with any wall (the symmetry
+// planes' 0.76 %): bound 1 %, and the plastic front within the one spacing.
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,7 +112,7 @@ TEST_P(PlaneWaveWalls, ExactAcrossTheStrip) {
   EXPECT_LT(r.across, c.bounds.spread);
   EXPECT_LT(r.arrival, c.bounds.arrival);
   if (c.plastic) {
-    EXPECT_LT(r.precursor, 0.015);
+    EXPECT_LT(r.precursor, 0.01);
     EXPECT_LT(r.plastic_arrival, 1.0);
   }
 }
@@ -124,17 +124,13 @@ INSTANTIATE_TEST_SUITE_P(
     Strips, PlaneWaveWalls,
     ::testing::Values(
         // Between two free-slip walls, and a rod in a free-slip tube (the wall at y = R).
-        Config{"free_slip_5", P, FS, false, false, 5},
-        Config{"free_slip_20", P, FS, false, false, 20, {0.005, 0.005, 0.01}},   // spread 0.73 %
-        Config{"tube_5", A, FS, false, false, 5, {0.005, 0.005, 0.01}},          // spread 0.76 %
-        Config{"tube_20", A, FS, false, false, 20, {0.005, 0.01, 0.015}},        // max 0.81 %, spread 1.12 %
+        Config{"free_slip_5", P, FS, false, false, 5}, Config{"free_slip_20", P, FS, false, false, 20},
+        Config{"tube_5", A, FS, false, false, 5}, Config{"tube_20", A, FS, false, false, 20},
         Config{"plastic_free_slip_5", P, FS, false, true, 5}, Config{"plastic_free_slip_20", P, FS, false, true, 20},
         Config{"plastic_tube_5", A, FS, false, true, 5}, Config{"plastic_tube_20", A, FS, false, true, 20},
-        // A target of two bodies of one material (not the numbers yet, see the top).
-        Config{"split_5", P, FS, true, false, 5, {0.01, 0.03, 0.035, 1.1}},  // −0.78 %, 2.48 %, 2.68 %, 1.04 Δ
-        Config{"split_20", P, FS, true, false, 20, {0.005, 0.03, 0.035}},  // −0.21 %, 2.35 %, 3.18 %
-        Config{"plastic_split_5", P, FS, true, true, 5, {0.005, 0.015, 0.01}},    // max 0.98 %
-        Config{"plastic_split_20", P, FS, true, true, 20, {0.005, 0.01, 0.015}},  // spread 1.20 %
+        // A target of two bodies of one material, split along the wave.
+        Config{"split_5", P, FS, true, false, 5}, Config{"split_20", P, FS, true, false, 20},
+        Config{"plastic_split_5", P, FS, true, true, 5}, Config{"plastic_split_20", P, FS, true, true, 20},
         // The references: the same strips between symmetry planes.
         Config{"symmetry_5", P, SYM, false, false, 5}, Config{"symmetry_tube_20", A, SYM, false, false, 20},
         Config{"plastic_symmetry_5", P, SYM, false, true, 5}),
@@ -143,25 +139,29 @@ INSTANTIATE_TEST_SUITE_P(
 // The error falls with refinement: the L1 error of σ_xx over the target against the exact
 // step (plane_wave_strip.hpp) at Δ = 20, 10, 5 µm, lengths and times fixed in metres. A
 // captured shock front is smeared over a fixed number of particles, so L1 ∝ Δ^p with p ≤ 1;
-// measured p = 0.70, 0.70 between free-slip walls (symmetry planes: 0.69, 0.68; the split
-// target 0.62, 0.64). Without the partner pass the 5-row strip gave 0.68 then −0.67 (and the
-// split target blew up at 5 µm). Bound: p > 0.5 at each refinement, and, except for the split
-// target (−1.2, −0.8, −0.5 %), the plateau mean within the 0.5 % at each Δ.
+// measured p = 0.70, 0.68 between free-slip walls, 0.69, 0.68 for the split target
+// (symmetry planes: 0.69, 0.68), and the worst plateau particle 1.00 → 0.12 → 0.085 % (split
+// 1.14 → 0.14 → 0.076 %; symmetry planes 0.69 → 0.12 → 0.09 %). Without the partner pass the
+// 5-row strip gave 0.68 then −0.67 (and the split target blew up at 5 µm). Bound: p > 0.5 and
+// the worst plateau particle lower at each refinement, and the plateau mean within the
+// issue's 0.5 % at each Δ.
 class Refinement : public ::testing::TestWithParam<Config> {};
 
 TEST_P(Refinement, ErrorFallsWithRefinement) {
-  double prev = 0.0;
+  double prev = 0.0, prev_max = 0.0;
   for (const double refine : {0.5, 1.0, 2.0}) {
     const StripResult r = run_strip(spec(GetParam(), refine));
     std::printf("%s dx = %.0f um: L1 %.5f, plateau %+.3f %%, max %.3f %%\n", GetParam().name.c_str(),
                 10.0 / refine, r.l1, 100 * r.sxx, 100 * r.sxx_max);
-    if (!GetParam().split) EXPECT_LT(std::fabs(r.sxx), 0.005);
+    EXPECT_LT(std::fabs(r.sxx), 0.005);
     if (prev > 0.0) {
       const double order = std::log2(prev / r.l1);
       std::printf("  order %.2f\n", order);
       EXPECT_GT(order, 0.5);
+      EXPECT_LT(r.sxx_max, prev_max);
     }
     prev = r.l1;
+    prev_max = r.sxx_max;
   }
 }
 
