@@ -67,16 +67,19 @@ shard_extreme(impact.glass_8000.no_contact_gap ${XC}/impact_glass.toml --set ${v
 
 # Courant number. CFL 0.05 (B4C, 10 m/s, 1 us, ~1900 steps) passes the bounds above.
 # Far above the measured limit (stable at 0.95, broken at 1.0: run_sweep.py, README "Reliability"):
-# CFL 10 through the shard_cfl_beyond harness (the parser caps numerics.cfl at 0.9) — the
-# instability grows until a particle's position is NaN or its density negative (step ~170–190
-# of the 10 us run, Release and Debug alike). At CFL 1–3 it stays bounded and is NOT
-# detected; CFL 5 reaches a NaN in the Release build but stays bounded in the Debug
-# (sanitizer) build, so the test takes the margin. The failure must end in exit 3 with the diagnosis,
+# CFL 20 through the shard_cfl_beyond harness (the parser caps numerics.cfl at 0.9) — the
+# instability grows until a particle's position is NaN or its density negative (step 217 of
+# the 10 us run, Release; at CFL 20–50 alike: the acceleration bound on the step then binds).
+# At CFL 1–3 it stays bounded and is NOT detected; CFL 5 reached a NaN in the Release build
+# but stayed bounded in the Debug (sanitizer) build, so the test takes a margin. CFL 10 did
+# fail (step ~170–190) until the partner pass's slip estimate at the contact changed
+# (interaction/frictionless_contact.hpp shear_free_slip); it now stays bounded for the 10 us
+# (314 steps), CFL 15 fails at step 130. The failure must end in exit 3 with the diagnosis,
 # status "failed", a checkpoint, and a run directory whose PVD and frames parse and whose
 # frames (the last good state included) are finite with ρ > 0 and D ∈ [0, 1].
 shard_extreme(cfl.b4c_0.05 ${XC}/impact_b4c.toml --set "body.flyer.velocity=[\"10 m/s\",\"0 m/s\"]"
               --set "numerics.cfl=0.05" --set "scene.end_time=1 us" --max-speed 11.2)
-shard_extreme(cfl.b4c_10_fails ${XC}/impact_b4c.toml --cfl-harness $<TARGET_FILE:shard_cfl_beyond> --cfl 10
+shard_extreme(cfl.b4c_20_fails ${XC}/impact_b4c.toml --cfl-harness $<TARGET_FILE:shard_cfl_beyond> --cfl 20
               --set "body.flyer.velocity=[\"10 m/s\",\"0 m/s\"]" --set "scene.end_time=10 us"
               --set "output.interval=1 us" --expect-failure)
 
