@@ -167,6 +167,41 @@ TEST(PairKernel, ContactSlipSeparatesSlipFromGradients) {
   EXPECT_NEAR(frictionless::contact_slip(1.0, 0.0, -2.0, 0.0, z, z, xj, yj, 0.0, 1.0), 3.0, 1e-15);
 }
 
+TEST(PairKernel, ShearFreeSlipTakesNoSlipAcrossAFront) {
+  // The partner pass's estimate (frictionless_contact.hpp): N = ŷ, T = (−1, 0), x_i = 0.
+  const double z[4] = {0, 0, 0, 0};
+  const double xj = 0.7e-4, yj = 0.9e-4;
+  // Two rigid blocks sliding at 3 m/s along the interface: slip 3 m/s.
+  EXPECT_NEAR(frictionless::shear_free_slip(1.0, 0.0, -2.0, 0.0, z, z, xj, yj, 0.0, 1.0), 3.0, 1e-15);
+  // A shear-free linear field along the interface (v_x = a x + b, v_y = 0): no slip.
+  const double a = 2e5, g[4] = {a, 0, 0, 0};
+  EXPECT_NEAR(frictionless::shear_free_slip(1.0, 0.0, 1.0 + a * xj, 0.0, g, g, xj, yj, 0.0, 1.0), 0.0, 1e-12);
+  // A front running along the interface, v_x = V tanh(x/w), v_y = 0, each side with its own
+  // exact derivative: the jump lies between the two linear predictions, so no slip — the
+  // mean prediction (contact_slip) takes a part of the jump as slip.
+  const double V = 5.0, w = 1e-4, xi = 0.2e-4, xf = 0.9e-4;  // one side of the inflection
+  auto vx = [&](double x) { return V * std::tanh(x / w); };
+  auto dvx = [&](double x) { const double c = std::cosh(x / w); return V / (w * c * c); };
+  const double gi[4] = {dvx(xi), 0, 0, 0}, gj[4] = {dvx(xf), 0, 0, 0};
+  const double dx = xf - xi;
+  EXPECT_EQ(frictionless::shear_free_slip(vx(xi), 0.0, vx(xf), 0.0, gi, gj, dx, yj, 0.0, 1.0), 0.0);
+  EXPECT_GT(std::fabs(frictionless::contact_slip(vx(xi), 0.0, vx(xf), 0.0, gi, gj, dx, yj, 0.0, 1.0)),
+            0.01 * std::fabs(vx(xf) - vx(xi)));  // 2.3 % of the jump here
+}
+
+TEST(PairKernel, TheColourOfABodyIncludesTheBodiesOnItsSide) {
+  // frictionless::interface_colour: a row facing two bodies on one side (c_1, c_2 at ±40° from
+  // x̂) and one behind it (c_3 = −x̂): its colour for body 1 is c_1 + c_2, for body 3 c_3 alone.
+  const double cx[3] = {0.766, 0.766, -1.0}, cy[3] = {-0.643, 0.643, 0.0};
+  double ox, oy;
+  frictionless::interface_colour(cx, cy, 3, 0, ox, oy);
+  EXPECT_DOUBLE_EQ(ox, 1.532);
+  EXPECT_DOUBLE_EQ(oy, 0.0);
+  frictionless::interface_colour(cx, cy, 3, 2, ox, oy);
+  EXPECT_EQ(ox, -1.0);
+  EXPECT_EQ(oy, 0.0);
+}
+
 TEST(PairKernel, TheRuleFollowsBodiesImagesAndFailure) {
   using kernel_detail::pair_rule;
   const auto same = particle(0, 0, 0, 0, 0, 2e7, 1e7, 6000, 0, 0);
