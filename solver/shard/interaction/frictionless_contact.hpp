@@ -36,6 +36,7 @@
 // quantity here is the exact mirror — n_N, n_T, σ_NT, the slip and the release test are
 // invariant, the shifted u, w change sign exactly — so T*(a, b) = −T*(b, a) bit for bit
 // (tests/numerics/test_pair_kernel.cpp, the swap test).
+#include "shard/interaction/limiters.hpp"
 #include "shard/riemann/acoustic_riemann.hpp"
 #include "shard/simd/pack.hpp"
 
@@ -59,6 +60,34 @@ SHARD_INLINE void interface_normal(R clx, R cly, R crx, R cry, R nx, R ny, R& Nx
   Ny = select(known, my * inv, ny);
 }
 
+/// The colour gradient a row takes for its contacts with body B where more than one other
+/// body lies within its support (an interface meeting another, e.g. a flyer striking a target
+/// of two bodies): B's own colour gradient c_B = Σ_{f∈B} V_f ∇W plus those of the other bodies
+/// K that lie on B's side of the row, c_K·c_B > 0:
+///     c^(B) = c_B + Σ_{K≠B, c_K·c_B>0} c_K.
+/// Why: the sum over all other bodies (the body slot) blends the normals of two interfaces
+/// where they meet — a target particle at the corner between the flyer and the other half of
+/// the target gets a normal half-way between the impact face and the split — and c_B alone
+/// tilts where B ends within the support (the flyer sees each target half as a quarter plane);
+/// what lies beyond the interface with B, seen from the row, is B and whatever lies on B's
+/// side. On the lattice of a flyer striking a split target (h = 1.5 Δ), the mean angle error
+/// of the pair normals near the junction (|W'|-weighted) is 7.9° with the body slot, 2.7° with
+/// c_B alone, 0.7° with c^(B) (the flyer's contacts exact; the split's within 15.6°).
+/// `cx`, `cy`: the n per-body colour gradients; `b` the slot of B.
+template <class R>
+SHARD_INLINE void interface_colour(const R* cx, const R* cy, int n, int b, R& ox, R& oy) {
+  ox = cx[b];
+  oy = cy[b];
+  for (int k = 0; k < n; ++k) {
+    if (k == b) continue;
+    const bool same_side = cx[k] * cx[b] + cy[k] * cy[b] > R(0.0);
+    if (same_side) {
+      ox = ox + cx[k];
+      oy = oy + cy[k];
+    }
+  }
+}
+
 /// σ_NT = T·σ·N of a symmetric in-plane stress (or of a stress increment).
 template <class R>
 SHARD_INLINE R interface_shear(R sxx, R syy, R sxy, R Nx, R Ny) {
@@ -78,6 +107,36 @@ SHARD_INLINE R contact_slip(R vlx, R vly, R vrx, R vry, const R gl[4], const R g
   const R gxx = gl[0] + gr[0], gxy = gl[1] + gr[1], gyx = gl[2] + gr[2], gyy = gl[3] + gr[3];
   const R ex = R(0.5) * (gxx * dx + gxy * dy), ey = R(0.5) * (gyx * dx + gyy * dy);
   return (vrx - vlx) * Tx + (vry - vly) * Ty - (ex * Tx + ey * Ty);
+}
+
+/// Slip between two sides as the partner pass of the gradients takes it (pair_kernel.hpp
+/// slip_free_velocity): the jump of v_T that the velocity gradients do not explain, estimated
+/// from each side's gradient alone and limited,
+///     s = minmod(s_l, s_r),   s_k = (v_r − v_l)·T − [(∂v_T/∂T)_k d_T − (∂v_N/∂T)_k d_N],
+/// d_T = d·T, d_N = d·N. Two choices, both because the partner pass reads first-pass
+/// gradients, one-sided across the interface:
+///   - the normal derivative of v_T from the interface being shear-free (σ_NT = 0 on both
+///     sides, so its rate, the shear rate ∂v_T/∂N + ∂v_N/∂T, vanishes there): a one-sided
+///     stencil's own ∂v_T/∂N carries an error ∝ h ∂²v_T/∂T², at a plane front running along
+///     the interface a spurious slip of a fair part of the jump (the 20-row strips' wall rows
+///     sat 0.5–0.8 % low with it);
+///   - the two one-sided estimates, not their mean: where v_T varies along T with a monotone
+///     derivative between the two sides (a front), the jump lies between the two sides'
+///     linear predictions, so s_l and s_r differ in sign and no slip is taken; the mean
+///     (the trapezoidal rule) kept a remainder ∝ d_T³ ∂³v_T/∂T³, of the order of the jump at
+///     a front a few spacings wide.
+/// Two bodies sliding at V give s_l = s_r = V. s T does not depend on the sign of N.
+template <class R>
+SHARD_INLINE R shear_free_slip(R vlx, R vly, R vrx, R vry, const R gl[4], const R gr[4], R dx, R dy, R Nx,
+                               R Ny) {
+  const R Tx = -Ny, Ty = Nx;
+  const R dT = dx * Tx + dy * Ty, dN = dx * Nx + dy * Ny;
+  const R jump = (vrx - vlx) * Tx + (vry - vly) * Ty;
+  auto left_over = [&](const R g[4]) {
+    const R wx = g[0] * Tx + g[1] * Ty, wy = g[2] * Tx + g[3] * Ty;  // (∇v) T
+    return jump - ((wx * Tx + wy * Ty) * dT - (wx * Nx + wy * Ny) * dN);
+  };
+  return Minmod::limit(left_over(gl), left_over(gr));
 }
 
 /// The result of the frictionless contact in the pair frame (n, t): traction on the left
