@@ -94,18 +94,27 @@ const Variant kVariants[] = {{Geometry::planar, Reconstruction::muscl, 0.0},
                              {Geometry::planar, Reconstruction::muscl, 0.0, true, true},
                              {Geometry::axisymmetric, Reconstruction::muscl, 0.0, true, true}};
 
+/// One rate evaluation of a built scene at t = 0 (lists with a 10 % skin), kept for reading
+/// its pair inputs.
+struct Evaluated {
+  Kernel kernel;
+  RateStage stage;
+  Rates r;
+  explicit Evaluated(BuiltScene& b)
+      : kernel(b.c.numerics.kernel, b.c.numerics.h_over_spacing * b.c.scene.spacing),
+        stage(interaction_options(b.c), kernel, b.c.scene.geometry, b.c.walls) {
+    stage.rebuild(b.s, 0.0, kernel.support() * 1.1);
+    stage.evaluate(b.s, 0.0, r);
+  }
+};
+
 // The busy scene exercises the frictionless contacts (frictionless_contact.hpp) with both
 // kinds of interface normal: rows next to the other body have a body-slot colour gradient,
 // rows next to the free-slip wall a plane-slot one, and they point towards the interface.
 TEST(PairPasses, TheBusySceneHasBothKindsOfInterfaceNormal) {
   BuiltScene b = busy_scene(Geometry::planar, Reconstruction::muscl);
-  const double h = b.c.numerics.h_over_spacing * b.c.scene.spacing;
-  const Kernel kernel(b.c.numerics.kernel, h);
-  RateStage stage(interaction_options(b.c), kernel, b.c.scene.geometry, b.c.walls);
-  stage.rebuild(b.s, 0.0, kernel.support() * 1.1);
-  Rates r;
-  stage.evaluate(b.s, 0.0, r);
-  const PairInputs& t = stage.inputs();
+  const Evaluated e(b);
+  const PairInputs& t = e.stage.inputs();
   ASSERT_TRUE(t.colour);
   int body = 0, plane = 0;
   for (std::size_t k = 0; k < t.n_owned; ++k) {
@@ -118,7 +127,7 @@ TEST(PairPasses, TheBusySceneHasBothKindsOfInterfaceNormal) {
     if (py != 0.0) {
       ++plane;
       EXPECT_LT(py, 0.0) << k;
-      EXPECT_LT(b.s.y[k], kernel.support()) << k;
+      EXPECT_LT(b.s.y[k], e.kernel.support()) << k;
     }
   }
   EXPECT_GT(body, 20);
@@ -132,13 +141,8 @@ TEST(PairPasses, TheBusySceneHasBothKindsOfInterfaceNormal) {
 // the left body and one for the other half.
 TEST(PairPasses, RowsWhereInterfacesMeetHaveAColourPerBody) {
   BuiltScene b = busy_scene(Geometry::planar, Reconstruction::muscl, 0.0, true, true);
-  const double h = b.c.numerics.h_over_spacing * b.c.scene.spacing;
-  const Kernel kernel(b.c.numerics.kernel, h);
-  RateStage stage(interaction_options(b.c), kernel, b.c.scene.geometry, b.c.walls);
-  stage.rebuild(b.s, 0.0, kernel.support() * 1.1);
-  Rates r;
-  stage.evaluate(b.s, 0.0, r);
-  const PairInputs& t = stage.inputs();
+  const Evaluated e(b);
+  const PairInputs& t = e.stage.inputs();
   constexpr auto S = static_cast<std::size_t>(PairInputs::kSlotDoubles);
   int left = 0, right = 0;
   for (std::size_t k = 0; k < t.n_owned; ++k) {
@@ -183,7 +187,9 @@ TEST(PairPasses, ThePartnerPassRevisitsOnlyTheRowsAtContacts) {
   for (std::size_t k = 0; k < t1.n_owned; ++k) {
     bool same = true;
     for (int f = 0; f < PairInputs::kFieldGrads; ++f) same = same && t1.rows[k].g[f] == t2.rows[k].g[f];
-    if (!t1.foreign[k]) EXPECT_TRUE(same) << k;
+    if (!t1.foreign[k]) {
+      EXPECT_TRUE(same) << k;
+    }
     changed += same ? 0 : 1;
   }
   EXPECT_GT(changed, 40);

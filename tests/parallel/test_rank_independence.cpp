@@ -126,52 +126,44 @@ Outcome expect_rank_independent(const Case& c, parallel::Balance balance = paral
   return serial;
 }
 
-// Planar JH-2: a B4C flyer at 2 km/s onto a B4C plate, free surfaces (damage grows).
-TEST(RankIndependence, PlanarJh2Impact) {
-  const Outcome s = expect_rank_independent(scene(R"(
+/// A B4C flyer at 2 km/s onto a B4C plate, free surfaces (damage grows), both of `material`.
+std::string b4c_impact(const std::string& material) {
+  return R"(
 [scene]
 geometry = "planar"
 spacing  = "50 um"
 end_time = "1 us"
 [[body]]
 name = "flyer"
-material = "b4c"
+material = ")" + material + R"("
 x = ["-1 mm", "0 mm"]
 y = ["0 mm", "1 mm"]
 velocity = ["2000 m/s", "0 m/s"]
 [[body]]
 name = "target"
-material = "b4c"
+material = ")" + material + R"("
 x = ["0 mm", "2 mm"]
 y = ["0 mm", "1 mm"]
 [[probe]]
 name = "A"
 at = ["0.5 mm", "0.5 mm"]
 radius = "0.12 mm"
-)"));
-  if (Communicator::world().is_root()) EXPECT_GT(s.sums.max_D, 0.0) << "the scene must exercise JH-2 damage";
+)";
+}
+
+// Planar JH-2: the B4C impact.
+TEST(RankIndependence, PlanarJh2Impact) {
+  const Outcome s = expect_rank_independent(scene(b4c_impact("b4c")));
+  if (Communicator::world().is_root()) {
+    EXPECT_GT(s.sums.max_D, 0.0) << "the scene must exercise JH-2 damage";
+  }
 }
 
 // Nonlocal damage (interaction/nonlocal_average.hpp): the same B4C impact with a damage
 // length of 4 spacings, wider than the pair passes' reach, so the halo must hold the
 // averaging neighbourhood too; the average's fixed order makes it bitwise.
 TEST(RankIndependence, PlanarJh2ImpactWithNonlocalDamage) {
-  const Outcome s = expect_rank_independent(scene(R"(
-[scene]
-geometry = "planar"
-spacing  = "50 um"
-end_time = "1 us"
-[[body]]
-name = "flyer"
-material = "b4c-nonlocal"
-x = ["-1 mm", "0 mm"]
-y = ["0 mm", "1 mm"]
-velocity = ["2000 m/s", "0 m/s"]
-[[body]]
-name = "target"
-material = "b4c-nonlocal"
-x = ["0 mm", "2 mm"]
-y = ["0 mm", "1 mm"]
+  const Outcome s = expect_rank_independent(scene(b4c_impact("b4c-nonlocal") + R"(
 [[material]]
 name = "b4c-nonlocal"
 base = "b4c"
@@ -207,7 +199,9 @@ name = "axis"
 at = ["1 mm", "0 mm"]
 body = "target"
 )"));
-  if (Communicator::world().is_root()) EXPECT_GT(s.sums.max_D, 0.0);
+  if (Communicator::world().is_root()) {
+    EXPECT_GT(s.sums.max_D, 0.0);
+  }
 }
 
 // Balanced by cost (parallel/particle_cost.hpp) instead of count: the parts change, the
@@ -239,7 +233,9 @@ y = ["0 mm", "2.5 mm"]
     return world.all_gather(std::vector<std::size_t>{run(c, world, b).domain.owned});
   };
   const std::vector<std::size_t> by_count = owned(parallel::Balance::count), by_cost = owned(parallel::Balance::cost);
-  if (world.is_root()) EXPECT_NE(by_count, by_cost) << "the costs did not move a cut";
+  if (world.is_root()) {
+    EXPECT_NE(by_count, by_cost) << "the costs did not move a cut";
+  }
 }
 
 // The weighted bisection against its exact answer: a 40 × 10 lattice of unit spacing
@@ -356,7 +352,9 @@ x = ["0 mm", "1 mm"]
 y = ["0 mm", "1 mm"]
 velocity = ["-3000 m/s", "0 m/s"]
 )"));
-  if (Communicator::world().is_root()) EXPECT_GT(s.impulses, 0u) << "the scene must exercise the constraint";
+  if (Communicator::world().is_root()) {
+    EXPECT_GT(s.impulses, 0u) << "the scene must exercise the constraint";
+  }
 }
 
 }  // namespace
