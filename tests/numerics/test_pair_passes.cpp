@@ -304,7 +304,7 @@ TEST(PairPasses, HaloCopiesGiveTheWholeSceneRates) {
         for (std::size_t f = 0; f < 2; ++f)
           t.plane_colour[2 * (dom.n_owned + q) + f] = from.plane_colour[2 * halo_rows[q] + f];
         constexpr auto SD = static_cast<std::size_t>(PairInputs::kSlotDoubles);
-        for (std::size_t f = 0; f < SD; ++f)
+        for (std::size_t f = 0; t.body_slots && f < SD; ++f)
           t.body_colour[SD * (dom.n_owned + q) + f] = from.body_colour[SD * halo_rows[q] + f];
       }
     };

@@ -174,7 +174,7 @@ void Images::fill_gradients(PairInputs& t) const {
     t.plane_colour[2 * k] = pg.x();
     t.plane_colour[2 * k + 1] = pg.y();
     constexpr auto S = static_cast<std::size_t>(PairInputs::kSlotDoubles);
-    for (std::size_t q = 0; q < S; q += 3) {  // per-body slots: the body, its colour mapped
+    for (std::size_t q = 0; t.body_slots && q < S; q += 3) {  // per-body slots: the body, its colour mapped
       const Vec2 bc = m.R * Vec2(t.body_colour[S * s + q + 1], t.body_colour[S * s + q + 2]);
       t.body_colour[S * k + q] = t.body_colour[S * s + q];
       t.body_colour[S * k + q + 1] = bc.x();

@@ -193,7 +193,8 @@ void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, co
         const R nx = dx / r, ny = dy / r;
         if (!simd::any(contact_holds(a, b, nx, ny))) continue;
         PairParticle<R> a_body = a;  // the colour gradients of this pair of bodies
-        if (!own_wall) pair_gather::take_body_colours<1>(t, &self, idx, a.body != b.body, a_body, b);
+        if (!own_wall && t.body_slots)
+          pair_gather::take_body_colours<1>(t, &self, idx, a.body != b.body, a_body, b);
         if (own_wall) {
           b.g[G::colour_x] = R(t.plane_colour[2 * static_cast<std::size_t>(*idx)]);
           b.g[G::colour_y] = R(t.plane_colour[2 * static_cast<std::size_t>(*idx) + 1]);
@@ -313,7 +314,7 @@ void InteractionDriver::gradients(PairInputs& t, const NeighbourList& nl, Active
     gradient_pass_colour<5>(t, nl, kernel_, width_, act);
   else
     gradient_pass_colour<2>(t, nl, kernel_, width_, act);
-  if (t.colour) body_colours(t, nl, kernel_);
+  if (t.colour && t.body_slots) body_colours(t, nl, kernel_);
 }
 
 }  // namespace shard

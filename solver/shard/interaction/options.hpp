@@ -26,6 +26,10 @@ struct InteractionOptions {
   /// contacts (InteractionDriver::partner_gradients). Empty: within a body and its symmetry
   /// images only.
   std::vector<int> body_material;
+  /// Whether a row can have more than one other body within its support, i.e. the scene has
+  /// three bodies or more: only then are the per-body colour slots (PairInputs::body_colour)
+  /// kept; with two bodies every slot would be empty.
+  bool body_slots = false;
 };
 
 }  // namespace shard

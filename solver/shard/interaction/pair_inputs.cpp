@@ -22,7 +22,7 @@ void PairInputs::resize(std::size_t no, std::size_t nl, std::size_t nr) {
   resize_with_headroom(source, n);
   resize_with_headroom(transform, n);
   resize_with_headroom(plane_colour, 2 * n);
-  resize_with_headroom(body_colour, static_cast<std::size_t>(kSlotDoubles) * n);
+  if (body_slots) resize_with_headroom(body_colour, static_cast<std::size_t>(kSlotDoubles) * n);
   // Padding rows: benign finite values, far from every particle (outside every support).
   for (std::size_t k = nr; k < n; ++k) {
     PairRow& r = rows[k];
@@ -34,7 +34,8 @@ void PairInputs::resize(std::size_t no, std::size_t nl, std::size_t nr) {
     source[k] = static_cast<std::int32_t>(k);
     transform[k] = 0;
     plane_colour[2 * k] = plane_colour[2 * k + 1] = 0.0;
-    for (int q = 0; q < kSlotDoubles; ++q) body_colour[static_cast<std::size_t>(kSlotDoubles) * k + static_cast<std::size_t>(q)] = q % 3 == 0 ? -1.0 : 0.0;
+    if (body_slots)
+      for (int q = 0; q < kSlotDoubles; ++q) body_colour[static_cast<std::size_t>(kSlotDoubles) * k + static_cast<std::size_t>(q)] = q % 3 == 0 ? -1.0 : 0.0;
   }
 }
 

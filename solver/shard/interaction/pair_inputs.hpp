@@ -84,7 +84,9 @@ struct PairInputs {
   /// its contacts with each of them (frictionless::interface_colour); body −1 marks an empty
   /// slot, and a row with at most one other body has none (its body-slot colour is then that
   /// body's). Owned rows from the gradient pass, images mapped, halo rows from their owner.
+  /// Kept only where `body_slots` (InteractionOptions::body_slots); empty otherwise.
   static constexpr int kBodySlots = 3, kSlotDoubles = 3 * kBodySlots;
+  bool body_slots = false;
   std::vector<double> body_colour;
   std::vector<std::int32_t> source;       // images: the local row they mirror; local: itself
   std::vector<std::int32_t> transform;    // images: transform index (images.hpp); local: 0

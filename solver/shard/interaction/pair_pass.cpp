@@ -86,7 +86,7 @@ void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView&
           }
           // Between bodies: each side's colour for the other's body where it has several.
           const auto cross = a.body != b.body && use;
-          if (simd::any(cross)) {
+          if (t.body_slots && simd::any(cross)) {
             std::int32_t ia[W];
             for (int l = 0; l < W; ++l) ia[l] = static_cast<std::int32_t>(i0) + l;
             pair_gather::take_body_colours<W>(t, ia, idx, cross, ap, b);

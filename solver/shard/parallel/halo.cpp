@@ -92,7 +92,8 @@ void Halo::refresh_gradients(const Communicator& comm, PairInputs& t) {
   // plane-slot colour gradient (PairInputs::plane_colour) and the per-body colour slots
   // (PairInputs::body_colour), which images of halo rows map.
   const auto P = static_cast<std::size_t>(comm.size());
-  constexpr std::size_t G = PairInputs::kGrads, S = PairInputs::kSlotDoubles, L = G + 2 + S;
+  constexpr std::size_t G = PairInputs::kGrads;
+  const std::size_t S = t.body_slots ? PairInputs::kSlotDoubles : 0, L = G + 2 + S;
   std::vector<std::vector<double>> to(P);
   for (std::size_t r = 0; r < P; ++r) {
     to[r].reserve(send_[r].size() * L);
@@ -100,7 +101,7 @@ void Halo::refresh_gradients(const Communicator& comm, PairInputs& t) {
       to[r].insert(to[r].end(), t.rows[k].g, t.rows[k].g + G);
       to[r].push_back(t.plane_colour[2 * k]);
       to[r].push_back(t.plane_colour[2 * k + 1]);
-      to[r].insert(to[r].end(), &t.body_colour[S * k], &t.body_colour[S * k] + S);
+      if (S) to[r].insert(to[r].end(), &t.body_colour[S * k], &t.body_colour[S * k] + S);
     }
   }
   std::vector<std::size_t> known(P);
@@ -113,7 +114,7 @@ void Halo::refresh_gradients(const Communicator& comm, PairInputs& t) {
       std::copy_n(in, G, t.rows[row].g);
       t.plane_colour[2 * row] = in[G];
       t.plane_colour[2 * row + 1] = in[G + 1];
-      std::copy_n(in + G + 2, S, &t.body_colour[S * row]);
+      if (S) std::copy_n(in + G + 2, S, &t.body_colour[S * row]);
     }
 }
 

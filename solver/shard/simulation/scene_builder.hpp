@@ -27,6 +27,7 @@ inline InteractionOptions interaction_options(const Case& c) {
     material.push_back(m);
   }
   if (partners) o.body_material = material;
+  o.body_slots = c.bodies.size() >= 3;
   return o;
 }
 

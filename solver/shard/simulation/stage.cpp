@@ -8,7 +8,9 @@ namespace shard {
 
 RateStage::RateStage(const InteractionOptions& opt, const Kernel& kernel, Geometry g,
                      const std::vector<WallSpec>& walls, PassWidth width)
-    : driver_(opt, kernel, width), images_(g, walls) {}
+    : driver_(opt, kernel, width), images_(g, walls) {
+  inputs_.body_slots = opt.body_slots;
+}
 
 void RateStage::pack(const ParticleStore& s, double time) {
   const std::size_t n_local = s.size();
