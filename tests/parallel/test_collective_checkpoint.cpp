@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "glass_rods_scene.hpp"
 #include "shard/output/atomic_file.hpp"
 #include "shard/output/checkpoint.hpp"
 #include "shard/parallel/gather.hpp"
@@ -173,24 +174,7 @@ TEST(CollectiveCheckpoint, AFailureOnOneRankFailsAllAndKeepsTheOldFile) {
 // ranks) continues as the uninterrupted serial run. The axisymmetric glass rods, coarse,
 // with the axis, JH-2 damage and particles changing ranks (test_rank_independence's scene).
 Case glass_rods() {
-  return parse_case_text(R"(
-[scene]
-geometry = "axisymmetric"
-spacing  = "0.25 mm"
-end_time = "1 us"
-[[body]]
-name = "impactor"
-material = "soda-lime-glass"
-x = ["-10 mm", "0 mm"]
-y = ["0 mm", "2.5 mm"]
-velocity = ["500 m/s", "0 m/s"]
-[[body]]
-name = "target"
-material = "soda-lime-glass"
-x = ["0 mm", "10 mm"]
-y = ["0 mm", "2.5 mm"]
-)",
-                         "collective_test.toml", {}, load_material_library(SHARD_TEST_MATERIALS_DIR));
+  return parse_case_text(test::glass_rods_text(), "collective_test.toml", {}, load_material_library(SHARD_TEST_MATERIALS_DIR));
 }
 
 TEST(CollectiveCheckpoint, DecomposedRunWritesTheSerialFileAndRestartsFromIt) {

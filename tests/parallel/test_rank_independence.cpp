@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "glass_rods_scene.hpp"
 #include "shard/parallel/decomposition.hpp"
 #include "shard/parallel/gather.hpp"
 #include "shard/particles/field_registry.hpp"
@@ -178,22 +179,7 @@ damage_length = "0.2 mm"
 
 // Axisymmetric: two glass rods at 500 m/s (the paper's scene, coarse), with the axis images.
 TEST(RankIndependence, AxisymmetricGlassRods) {
-  const Outcome s = expect_rank_independent(scene(R"(
-[scene]
-geometry = "axisymmetric"
-spacing  = "0.25 mm"
-end_time = "1 us"
-[[body]]
-name = "impactor"
-material = "soda-lime-glass"
-x = ["-10 mm", "0 mm"]
-y = ["0 mm", "2.5 mm"]
-velocity = ["500 m/s", "0 m/s"]
-[[body]]
-name = "target"
-material = "soda-lime-glass"
-x = ["0 mm", "10 mm"]
-y = ["0 mm", "2.5 mm"]
+  const Outcome s = expect_rank_independent(scene(test::glass_rods_text() + R"(
 [[probe]]
 name = "axis"
 at = ["1 mm", "0 mm"]
@@ -208,23 +194,7 @@ body = "target"
 // particles and fields must not. A thin glass rod into a thicker one: unequal cross-sections
 // and free surfaces, so the costs per column differ along the axis.
 TEST(RankIndependence, AxisymmetricRodOnThickTargetBalancedByCost) {
-  const Case c = scene(R"(
-[scene]
-geometry = "axisymmetric"
-spacing  = "0.25 mm"
-end_time = "1 us"
-[[body]]
-name = "impactor"
-material = "soda-lime-glass"
-x = ["-10 mm", "-2 mm"]
-y = ["0 mm", "1 mm"]
-velocity = ["500 m/s", "0 m/s"]
-[[body]]
-name = "target"
-material = "soda-lime-glass"
-x = ["-2 mm", "10 mm"]
-y = ["0 mm", "2.5 mm"]
-)");
+  const Case c = scene(test::glass_rods_text(-10, -2, 1));
   expect_rank_independent(c, parallel::Balance::cost);
   // The parts did change: some rank owns a different number of particles than by count.
   const Communicator world = Communicator::world();

@@ -49,11 +49,12 @@ std::size_t enforce_wall_gap(ParticleStore& s, const std::vector<WallSpec>& wall
                              const ContactGap& g) {
   if (!(g.fraction > 0.0) || walls.empty()) return 0;
   std::size_t impulses = 0;
+  // Wall by wall (a particle in a corner meets them in list order either way).
+  for (const WallSpec& wall : walls) {
+    const Vec2 n = wall.normal.normalized(), at = wall.point + time * wall.velocity;
 #pragma omp parallel for reduction(+ : impulses) schedule(static)
-  for (std::size_t k = 0; k < s.n_owned; ++k)
-    for (const WallSpec& wall : walls) {
-      const Vec2 n = wall.normal.normalized();
-      const double d = (Vec2(s.x[k], s.y[k]) - (wall.point + time * wall.velocity)).dot(n);
+    for (std::size_t k = 0; k < s.n_owned; ++k) {
+      const double d = (Vec2(s.x[k], s.y[k]) - at).dot(n);
       if (!(2.0 * d < g.fraction * cell_width(s, k, g))) continue;  // image beyond the gap
       const double w = (Vec2(s.vx[k], s.vy[k]) - wall.velocity).dot(n);  // < 0: approaching
       if (!(w < 0.0)) continue;
@@ -62,6 +63,7 @@ std::size_t enforce_wall_gap(ParticleStore& s, const std::vector<WallSpec>& wall
       s.e[k] += 0.5 * w * w;
       ++impulses;
     }
+  }
   return impulses;
 }
 

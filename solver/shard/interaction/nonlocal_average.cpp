@@ -30,7 +30,6 @@ void NonlocalAverage::rebuild(const ParticleStore& s, double skin) {
     std::uint32_t row;
   };
   std::vector<Entry> e;
-  std::vector<std::int64_t> ix_of, iy_of;
   for (std::size_t r = 0; r < s.size(); ++r) {
     const std::size_t b = static_cast<std::size_t>(s.body[r]);
     if (b >= length_.size() || !(length_[b] > 0.0)) continue;
@@ -72,12 +71,12 @@ void NonlocalAverage::average(const ParticleStore& s, std::vector<double>& q_bar
   if (!active() || key_.empty()) return;
   const std::size_t nc = key_.size();
   // Cells holding a driver, then cells with one in their block.
-  std::vector<char> has(nc, 0);
+  has_.assign(nc, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t c = 0; c < nc; ++c)
     for (std::int32_t k = start_[c]; k < start_[c + 1]; ++k)
       if (s.damage_driver[rows_[static_cast<std::size_t>(k)]] != 0.0) {
-        has[c] = 1;
+        has_[c] = 1;
         break;
       }
   driven_.assign(nc, 0);
@@ -85,7 +84,7 @@ void NonlocalAverage::average(const ParticleStore& s, std::vector<double>& q_bar
   for (std::size_t c = 0; c < nc; ++c)
     for (int t = 0; t < 9; ++t) {
       const std::int32_t a = around_[9 * c + static_cast<std::size_t>(t)];
-      if (a >= 0 && has[static_cast<std::size_t>(a)]) {
+      if (a >= 0 && has_[static_cast<std::size_t>(a)]) {
         driven_[c] = 1;
         break;
       }

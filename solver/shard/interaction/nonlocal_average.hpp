@@ -64,6 +64,7 @@ class NonlocalAverage {
   std::vector<std::uint32_t> rows_;  // store rows, by cell, then by id
   std::vector<std::int32_t> around_; // 9 cell indices per cell (−1: empty), row-major dy, dx
   std::vector<std::int32_t> cell_of_;  // cell index per owned row (−1: not binned)
+  std::vector<char> has_;            // per cell: a driver in it (per average())
   std::vector<char> driven_;         // per cell: a driver in its 3 × 3 block (per average())
 };
 
