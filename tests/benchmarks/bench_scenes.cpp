@@ -86,7 +86,7 @@ struct Measurement {
   double interaction_bytes_per_particle = 0;  // neighbour lists and pair inputs
   StepProfile profile;           // the timed steps' phases (step_profile.hpp)
   double builds_per_step = 0;    // neighbour-list rebuilds per timed step
-  double listed = 0, active = 0; // neighbour slots per particle: listed (with the skin), in support
+  double listed = 0, active = 0, pairs = 0; // neighbour slots per particle: listed (with the skin), in support; pairs in support
   double particle_steps_per_second() const {
     return static_cast<double>(particles) * steps / seconds;
   }
@@ -170,6 +170,7 @@ Measurement measure(const std::string& name, const Case& c, const Options& o, bo
   const NeighbourStats ns = sim.neighbour_stats();
   m.listed = ns.listed_per_particle;
   m.active = ns.active_per_particle;
+  m.pairs = ns.pairs_per_particle;
   const auto n = static_cast<double>(m.particles);
   m.store_bytes_per_particle = static_cast<double>(sim.particles().bytes()) / n;
   m.rss_bytes_per_particle =
@@ -221,9 +222,9 @@ int main(int argc, char** argv) {
     const StepProfile& p = m.profile;
     const double T = p.total() > 0 ? p.total() : 1.0;
     std::printf("         phases: neighbours %.1f%%, pack %.1f%%, gradients %.1f%%, pairs %.1f%%, materials %.1f%%, "
-                "other %.1f%%; %.2f rebuilds/step; slots/particle %.1f listed, %.1f in support\n",
+                "other %.1f%%; %.2f rebuilds/step; slots/particle %.1f listed, %.1f in support (%.1f pairs)\n",
                 100 * p.neighbours / T, 100 * p.pack / T, 100 * p.gradients / T, 100 * p.pairs / T,
-                100 * p.materials / T, 100 * p.other / T, m.builds_per_step, m.listed, m.active);
+                100 * p.materials / T, 100 * p.other / T, m.builds_per_step, m.listed, m.active, m.pairs);
     std::printf("         memory: peak RSS %.0f B/p after the build, %.0f after the steps; neighbour lists "
                 "and pair inputs %.0f B/p\n",
                 m.rss_built_bytes_per_particle, m.rss_bytes_per_particle, m.interaction_bytes_per_particle);

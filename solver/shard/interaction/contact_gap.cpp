@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace shard {
@@ -70,13 +71,28 @@ std::size_t enforce_wall_gap(ParticleStore& s, const std::vector<WallSpec>& wall
 std::size_t enforce_contact_gap(ParticleStore& s, const NeighbourList& list, const ContactGap& g) {
   if (!(g.fraction > 0.0)) return 0;
   const std::size_t no = s.n_owned;
-  std::size_t impulses = 0;
+  // Which rows have a candidate pair, found in parallel: the candidates depend on positions
+  // and cell widths only, which the impulses leave alone, so the serial sweep below visits
+  // the same pairs in the same order as a sweep over every row (a few rows at interfaces).
+  std::vector<std::uint8_t> has(no, 0);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < no; ++i)
+    for (int q = static_cast<int>(list.lower[i]); q < list.count[i]; ++q) {
+      const auto j = static_cast<std::size_t>(list.neighbour(i, q));
+      if (j < no && contact_gap_candidate(s, i, j, g)) {
+        has[i] = 1;
+        break;
+      }
+    }
+  std::size_t impulses = 0;
+  for (std::size_t i = 0; i < no; ++i) {
+    if (!has[i]) continue;
     for (int q = static_cast<int>(list.lower[i]); q < list.count[i]; ++q) {
       const auto j = static_cast<std::size_t>(list.neighbour(i, q));
       if (j >= no || !contact_gap_candidate(s, i, j, g)) continue;
       if (contact_gap_impulse(s, i, j, g)) ++impulses;
     }
+  }
   return impulses;
 }
 

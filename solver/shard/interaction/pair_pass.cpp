@@ -23,9 +23,13 @@ namespace {
 
 // One block of W owned particles (lanes) against their neighbour slots; sums in slot order,
 // i.e. each particle's neighbours in key order (neighbour_list.hpp), whatever W is.
+// `gradient_L`: the deviator takes the corrected velocity gradient where the row has one
+// (NumericsOptions::deviator_rate); written here, while the row is in cache, instead of the
+// contact L. The trace seen by the density stays the contact one (drho).
 template <class Recon, bool kArtificial, int W>
 void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView& nl,
-               const Kernel& kern, double inv_w_dx, Rates& out) {
+               const Kernel& kern, double inv_w_dx, bool gradient_L, Rates& out) {
+  using G = PairInputs;
   using R = simd::Pack<W>;
   constexpr int B = NeighbourList::kBlock;
   const std::size_t no = t.n_owned;
@@ -59,8 +63,8 @@ void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView&
           if (!act) {
             idx[l] = list[static_cast<std::size_t>(slot) * B + static_cast<std::size_t>(l)];
           } else {
-            const std::uint8_t a = act[static_cast<std::size_t>(slot) * B + static_cast<std::size_t>(l)];
-            idx[l] = a == ActiveNeighbours::kNone ? nl.sentinel : list[static_cast<std::size_t>(a) * B + static_cast<std::size_t>(l)];
+            const std::uint8_t e = act[static_cast<std::size_t>(slot) * B + static_cast<std::size_t>(l)];
+            idx[l] = e == ActiveNeighbours::kNone ? nl.sentinel : list[static_cast<std::size_t>(e) * B + static_cast<std::size_t>(l)];
           }
         }
         PairParticle<R> b = pair_gather::rows<W>(t, idx, reads);
@@ -110,10 +114,18 @@ void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView&
         out.ax[k] = acc.ax.lane(l) / rho;
         out.ay[k] = acc.ay.lane(l) / rho;
         out.power[k] = acc.power.lane(l) / rho;
-        out.Lxx[k] = acc.Lxx.lane(l);
-        out.Lxy[k] = acc.Lxy.lane(l);
-        out.Lyx[k] = acc.Lyx.lane(l);
-        out.Lyy[k] = acc.Lyy.lane(l);
+        if (gradient_L && t.grad_valid[k]) {
+          const double* g = t.rows[k].g;
+          out.Lxx[k] = g[G::vxx];
+          out.Lxy[k] = g[G::vxy];
+          out.Lyx[k] = g[G::vyx];
+          out.Lyy[k] = g[G::vyy];
+        } else {
+          out.Lxx[k] = acc.Lxx.lane(l);
+          out.Lxy[k] = acc.Lxy.lane(l);
+          out.Lyx[k] = acc.Lyx.lane(l);
+          out.Lyy[k] = acc.Lyy.lane(l);
+        }
       }
     }
   }
@@ -121,20 +133,21 @@ void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView&
 
 template <class Recon, bool kArtificial>
 void pair_pass_width(const ParticleStore& s, const PairInputs& t, const NeighbourView& nl,
-                     const Kernel& k, double inv_w_dx, PassWidth w, Rates& out) {
+                     const Kernel& k, double inv_w_dx, bool gradient_L, PassWidth w, Rates& out) {
   if (w == PassWidth::scalar)
-    pair_pass<Recon, kArtificial, 1>(s, t, nl, k, inv_w_dx, out);
+    pair_pass<Recon, kArtificial, 1>(s, t, nl, k, inv_w_dx, gradient_L, out);
   else
-    pair_pass<Recon, kArtificial, simd::kWidth>(s, t, nl, k, inv_w_dx, out);
+    pair_pass<Recon, kArtificial, simd::kWidth>(s, t, nl, k, inv_w_dx, gradient_L, out);
 }
 
 template <class Recon>
 void pair_pass_art(const ParticleStore& s, const PairInputs& t, const NeighbourView& nl,
                    const Kernel& k, const InteractionOptions& o, PassWidth w, Rates& out) {
+  const bool gradient_L = s.has_deviator && o.deviator_rate == DeviatorRate::gradient;
   if (o.artificial_stress > 0.0)
-    pair_pass_width<Recon, true>(s, t, nl, k, 1.0 / k.value(o.spacing), w, out);
+    pair_pass_width<Recon, true>(s, t, nl, k, 1.0 / k.value(o.spacing), gradient_L, w, out);
   else
-    pair_pass_width<Recon, false>(s, t, nl, k, 0.0, w, out);
+    pair_pass_width<Recon, false>(s, t, nl, k, 0.0, gradient_L, w, out);
 }
 
 }  // namespace
@@ -152,24 +165,8 @@ void InteractionDriver::pair_pass(const ParticleStore& s, const PairInputs& t,
 void InteractionDriver::rates(const ParticleStore& s, const PairInputs& t, const NeighbourView& nl,
                               Rates& out) const {
   out.resize(s.n_owned, opt_.geometry == Geometry::axisymmetric);
-  pair_pass(s, t, nl, out);
-  if (s.has_deviator && opt_.deviator_rate == DeviatorRate::gradient) use_gradient_for_deviator(t, out);
+  pair_pass(s, t, nl, out);  // with the deviator's L (deviator_rate) where it is the gradient
   if (opt_.geometry == Geometry::axisymmetric) source_terms(s, out);
-}
-
-void InteractionDriver::use_gradient_for_deviator(const PairInputs& t, Rates& out) const {
-  // NumericsOptions::deviator_rate: the deviatoric rate and spin from the corrected velocity
-  // gradient; the trace seen by the density stays the contact one (drho is untouched). A
-  // particle with too few neighbours for a gradient keeps its contact L.
-  using G = PairInputs;
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < t.n_owned; ++k) {
-    if (!t.grad_valid[k]) continue;
-    out.Lxx[k] = t.rows[k].g[G::vxx];
-    out.Lxy[k] = t.rows[k].g[G::vxy];
-    out.Lyx[k] = t.rows[k].g[G::vyx];
-    out.Lyy[k] = t.rows[k].g[G::vyy];
-  }
 }
 
 void InteractionDriver::source_terms(const ParticleStore& s, Rates& out) const {

@@ -99,7 +99,6 @@ class InteractionDriver {
  private:
   void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView& nl, Rates& out) const;
   void source_terms(const ParticleStore& s, Rates& out) const;
-  void use_gradient_for_deviator(const PairInputs& t, Rates& out) const;
 
   InteractionOptions opt_;
   Kernel kernel_;

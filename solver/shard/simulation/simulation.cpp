@@ -220,10 +220,11 @@ void Simulation::advance(double max_dt) {
   // Neighbour lists with a skin (neighbour_schedule.hpp): rebuilt when a particle may have
   // moved by half the skin, including the motion to this step's half state (Δt never
   // exceeds the CFL bound of the state at tⁿ, so the lists serve both stages).
-  double vmax = 0;
+  double vmax2 = 0;
   const std::size_t n0 = s.n_owned;
-#pragma omp parallel for reduction(max : vmax) schedule(static)
-  for (std::size_t k = 0; k < n0; ++k) vmax = std::max(vmax, std::hypot(s.vx[k], s.vy[k]));
+#pragma omp parallel for reduction(max : vmax2) schedule(static)
+  for (std::size_t k = 0; k < n0; ++k) vmax2 = std::max(vmax2, s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
+  double vmax = std::sqrt(vmax2);
   if (dom) vmax = comm_.max(vmax);
   const double dt_bound = std::fmin(next_dt(), max_dt);
   clock.lap(profile_.other);

@@ -42,9 +42,10 @@ struct NumericalFailure : std::runtime_error {
 };
 
 /// Neighbour-list occupancy (benchmarks): slots per owned particle in the lists as built
-/// (support + skin, padded to blocks) and in the last stage's active lists (within the support).
+/// (support + skin, padded to blocks) and in the last stage's active lists (within the support,
+/// padded to blocks), and the pairs within the support themselves (no padding).
 struct NeighbourStats {
-  double listed_per_particle = 0, active_per_particle = 0;
+  double listed_per_particle = 0, active_per_particle = 0, pairs_per_particle = 0;
 };
 
 /// Summary of what a body uses (for `shard check`).

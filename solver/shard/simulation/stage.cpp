@@ -49,8 +49,11 @@ NeighbourStats RateStage::stats() const {
     listed += list_.slots[b] * NeighbourList::kBlock;
     if (b < active_.slots.size()) active += active_.slots[b] * NeighbourList::kBlock;
   }
+  std::size_t pairs = 0;
+  for (const std::uint8_t a : active_.slot) pairs += a != ActiveNeighbours::kNone;
   st.listed_per_particle = listed / n;
   st.active_per_particle = active / n;
+  st.pairs_per_particle = static_cast<double>(pairs) / n;
   return st;
 }
 
