@@ -11,7 +11,7 @@ namespace shard {
 StepVote stable_time_step(const ParticleStore& s, const Rates& r, double h, double cfl) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   auto cfl_of = [&](std::size_t k) {
-    const double speed = s.cL[k] + std::hypot(s.vx[k], s.vy[k]);
+    const double speed = s.cL[k] + std::sqrt(s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
     return speed > 0.0 ? cfl * h / speed : inf;
   };
   auto acc_of = [&](std::size_t k) {

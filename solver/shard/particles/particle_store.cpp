@@ -1,5 +1,8 @@
 #include "shard/particles/particle_store.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include "shard/particles/field_registry.hpp"
 
 namespace shard {
@@ -39,14 +42,22 @@ void ParticleStore::copy_owned_from(const ParticleStore& src) {
   carry_like(src);
   n_owned = src.n_owned;
   const auto n = static_cast<std::ptrdiff_t>(src.n_owned);
+  // Sized first, then copied field by field in parallel (the step's copy of the committed
+  // state: ~20 fields of n doubles).
+  constexpr std::size_t nf = std::size(kStoreFields);
   for (const StoreField& d : kStoreFields) {
     std::vector<double>& dst = this->*(d.member);
-    if (!carries(d.carrier)) {
+    if (!carries(d.carrier))
       dst.clear();
-      continue;
-    }
+    else
+      dst.resize(src.n_owned);
+  }
+#pragma omp parallel for schedule(dynamic)
+  for (std::size_t f = 0; f < nf; ++f) {
+    const StoreField& d = kStoreFields[f];
+    if (!carries(d.carrier)) continue;
     const std::vector<double>& from = src.*(d.member);
-    dst.assign(from.begin(), from.begin() + n);
+    std::copy(from.begin(), from.begin() + n, (this->*(d.member)).begin());
   }
   for (const IdentityField& d : kIdentityFields) {
     const std::vector<std::int32_t>& from = src.*(d.member);
