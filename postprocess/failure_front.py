@@ -3,7 +3,7 @@
     xvfb-run -a pvpython postprocess/failure_front.py RUN_DIR [--body NAME] [--threshold 0.99]
                          [--out FILE.csv] [--plot FILE.png] [--width single|double|INCHES]
                          [--origin-velocity 0] [--fit SERIES] [--fit-from TIME] [--fit-to TIME]
-                         [--fit-across-jumps] [--reference TIME,LENGTH[,LABEL]]
+                         [--fit-across-jumps] [--reference TIME,LENGTH[,LABEL]] [--bands N]
 
 (Also runs under Debian's /usr/bin/python3; it needs numpy, and matplotlib for --plot.)
 
@@ -50,7 +50,9 @@ front_connected(t_last)/t_last; and the least-squares slope of the --fit series 
 front_connected) over --fit-from <= t <= --fit-to (default: from the first frame with a front),
 stopping at the frame before its first jump unless --fit-across-jumps. --plot draws the curves
 in mm vs µs, the fit and the jumps; --reference adds a marked point, e.g.
---reference "20us,28mm,paper Fig. 6".
+--reference "20us,28mm,paper Fig. 6". --bands N also prints, at the last frame, the far end of
+the attached zone in N bands of the body's initial lattice rows (in a rod: N bands of radius,
+the axis first), which shows where across the body the headline front_connected comes from.
 
 Exit status: 0 done; 1 bad run directory or arguments.
 """
@@ -110,6 +112,37 @@ def attached_to_face(failed_cells: np.ndarray) -> np.ndarray:
     return np.isin(labels, keep)
 
 
+def attached_particles(layers, failed_ids: np.ndarray) -> np.ndarray:
+    """Which of the failed particles (their ids) belong to the zone attached to the face."""
+    pos, found = layers.index_of(failed_ids)
+    cells = np.zeros((layers.n_cols, layers.n_rows), dtype=bool)
+    cells[layers.cols[pos[found]], layers.rows[pos[found]]] = True
+    attached = attached_to_face(cells)
+    conn = np.zeros(len(pos), dtype=bool)
+    conn[found] = attached[layers.cols[pos[found]], layers.rows[pos[found]]]
+    return conn
+
+
+def attached_by_band(run: shard_run.Run, frame: int, bands: int, body: str = "target",
+                     threshold: float = 0.99, origin_velocity: float = 0.0) -> list[tuple[int, int, float]]:
+    """The attached zone's far end in `bands` bands of the body's initial lattice rows (in a
+    rod: of the radius, the axis first), at frame `frame`: [(first_row, last_row, distance)],
+    distance NaN where the zone does not reach the band. Rows are Lagrangian, as for
+    front_surface and front_axis."""
+    b = run.body_index(body)
+    layers = run.layers(body)
+    if not 1 <= bands <= layers.n_rows:
+        raise ValueError(f"--bands {bands}: the body has {layers.n_rows} lattice rows")
+    f = run.frame(frame)
+    failed = (f.arrays["body"] == b) & (f.arrays["D"] >= threshold)
+    dist = layers.sign * (f.points[failed, 0] - origin_velocity * f.time)
+    ids = f.arrays["id"][failed]
+    conn = attached_particles(layers, ids)
+    row = layers.row_of(ids)
+    edges = [round(k * layers.n_rows / bands) for k in range(bands + 1)]
+    return [(lo, hi - 1, _max_or_nan(dist[conn & (row >= lo) & (row < hi)])) for lo, hi in zip(edges, edges[1:])]
+
+
 def section_front(f, sel: np.ndarray, threshold: float, layers, weight_y: bool,
                   origin_velocity: float) -> float:
     """front_section of one frame (module docstring): `sel` marks the body's particles."""
@@ -150,12 +183,7 @@ def front_series(run: shard_run.Run, body: str = "target", threshold: float = 0.
         rows["front"].append(_max_or_nan(dist))
         rows["front_surface"].append(_max_or_nan(dist[row == layers.n_rows - 1]))
         rows["front_axis"].append(_max_or_nan(dist[row == 0]))
-        pos, found = layers.index_of(f.arrays["id"][failed])
-        cells = np.zeros((layers.n_cols, layers.n_rows), dtype=bool)
-        cells[layers.cols[pos[found]], layers.rows[pos[found]]] = True
-        attached = attached_to_face(cells)
-        conn = np.zeros(len(pos), dtype=bool)
-        conn[found] = attached[layers.cols[pos[found]], layers.rows[pos[found]]]
+        conn = attached_particles(layers, f.arrays["id"][failed])
         rows["front_connected"].append(_max_or_nan(dist[conn]))
         rows["front_section"].append(section_front(f, sel, threshold, layers, weight_y, origin_velocity))
     return {k: np.array(v, dtype=float) for k, v in rows.items()}
@@ -293,6 +321,9 @@ def main(argv=None) -> int:
     ap.add_argument("--width", default="single", help="--plot width: single (3.5 in, default), double or inches")
     ap.add_argument("--title", help="--plot heading (default: body, threshold, spacing)")
     ap.add_argument("--reference", help="a point to mark on --plot: TIME,LENGTH[,LABEL], e.g. '20us,28mm,paper'")
+    ap.add_argument("--bands", type=int, default=0,
+                    help="also print the attached zone's far end in this many bands of the initial lattice rows "
+                         "(in a rod: of the radius, the axis first) at the last frame")
     args = ap.parse_args(argv)
 
     try:
@@ -348,6 +379,15 @@ def main(argv=None) -> int:
              if math.isfinite(beyond) and beyond > 2 * spacing else ""))
     print(f"surface layer {mm(series['front_surface'][-1])}, axis layer {mm(series['front_axis'][-1])}")
     print(f"half the cross-section failed (front_section) to {mm(series['front_section'][-1])}")
+    if args.bands:
+        try:
+            by_band = attached_by_band(run, len(series["time"]) - 1, args.bands, args.body, args.threshold,
+                                       args.origin_velocity)
+        except (shard_run.RunError, ValueError) as e:
+            print(f"failure_front: {e}", file=sys.stderr)
+            return 1
+        print(f"attached zone by band of the {by_band[-1][1] + 1} lattice rows (axis first): " + "; ".join(
+            f"rows {lo}-{hi} {mm(d)}" for lo, hi, d in by_band))
     if t > 0 and math.isfinite(conn):
         print(f"mean speed of the attached zone front_connected(t)/t: {conn / t * 1e-3:.3f} mm/us")
     for c, k in sorted(jumps.items(), key=lambda kv: kv[1]):

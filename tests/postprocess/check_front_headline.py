@@ -9,6 +9,11 @@
    1.5 c_L = 8.7 mm/us for glass) finds it, and on a steady advance at c_L finds none;
    growth_end finds where a series stops growing; front_speed with the stop index fits only
    the growth phase, so the slope is the growth speed (5 mm/us here, exactly).
+3. attached_by_band at the last frame (n = 3, t = 3 us): the last failed column of row l is
+   c(3, l) - 1 = 4 on the axis row, 5 on rows 1-3 and 6 on the surface row, at distance
+   (k + 1/2) mm + 0.3 mm, so one band per row gives 4.8 / 5.8 / 5.8 / 5.8 / 6.8 mm — row 1 not
+   15.8 mm: its isolated failed particle is not attached — and two bands (rows 0-1, 2-4) give
+   5.8 / 6.8 mm. Exact up to the round-off of the written positions (1e-9 relative).
 """
 import contextlib
 import io
@@ -58,6 +63,19 @@ series = {"time": t, "front_connected": spall}
 slope = ff.front_speed(series, "front_connected", None, None, end + 1)[0]
 if not math.isclose(slope, 5e3, rel_tol=1e-9):
     problems.append(f"growth-phase slope {slope} m/s, expected 5000")
+import shard_run  # noqa: E402
+
+run = shard_run.Run(sys.argv[2])
+last = len(run.frames) - 1
+for bands, want in ((5, [4.8, 5.8, 5.8, 5.8, 6.8]), (2, [5.8, 6.8])):
+    got = [d * 1e3 for _, _, d in ff.attached_by_band(run, last, bands)]
+    if len(got) != len(want) or not all(math.isclose(g, w, rel_tol=1e-9) for g, w in zip(got, want)):
+        problems.append(f"attached_by_band with {bands} bands: {got} mm, expected {want}")
+buf = io.StringIO()
+with contextlib.redirect_stdout(buf):
+    ff.main([sys.argv[2], "--out", sys.argv[2] + "/front_bands.csv", "--bands", "2"])
+if "rows 0-1 5.800 mm; rows 2-4 6.800 mm" not in buf.getvalue():
+    problems.append("--bands 2 does not print rows 0-1 5.800 mm; rows 2-4 6.800 mm")
 for p in problems:
     print(f"check_front_headline: {p}", file=sys.stderr)
 sys.exit(1 if problems else 0)
