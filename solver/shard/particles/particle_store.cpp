@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iterator>
 
+#include <omp.h>
+
 #include "shard/particles/field_registry.hpp"
 
 namespace shard {
@@ -42,9 +44,10 @@ void ParticleStore::copy_owned_from(const ParticleStore& src) {
   carry_like(src);
   n_owned = src.n_owned;
   const auto n = static_cast<std::ptrdiff_t>(src.n_owned);
-  // Sized first, then copied field by field in parallel (the step's copy of the committed
-  // state: ~20 fields of n doubles).
-  constexpr std::size_t nf = std::size(kStoreFields);
+  // Sized first, then each thread copies its static share of the rows of every field (the
+  // step's copy of the committed state: ~20 fields of n doubles). The rows, not the fields,
+  // are split so that each thread copies what it wrote in the step's passes: split by field,
+  // half of the copy reads cache lines last written by the other core.
   for (const StoreField& d : kStoreFields) {
     std::vector<double>& dst = this->*(d.member);
     if (!carries(d.carrier))
@@ -52,12 +55,16 @@ void ParticleStore::copy_owned_from(const ParticleStore& src) {
     else
       dst.resize(src.n_owned);
   }
-#pragma omp parallel for schedule(dynamic)
-  for (std::size_t f = 0; f < nf; ++f) {
-    const StoreField& d = kStoreFields[f];
-    if (!carries(d.carrier)) continue;
-    const std::vector<double>& from = src.*(d.member);
-    std::copy(from.begin(), from.begin() + n, (this->*(d.member)).begin());
+#pragma omp parallel
+  {
+    const auto nt = static_cast<std::ptrdiff_t>(omp_get_num_threads());
+    const auto me = static_cast<std::ptrdiff_t>(omp_get_thread_num());
+    const std::ptrdiff_t lo = n * me / nt, hi = n * (me + 1) / nt;
+    for (const StoreField& d : kStoreFields) {
+      if (!carries(d.carrier)) continue;
+      const std::vector<double>& from = src.*(d.member);
+      std::copy(from.begin() + lo, from.begin() + hi, (this->*(d.member)).begin() + lo);
+    }
   }
   for (const IdentityField& d : kIdentityFields) {
     const std::vector<std::int32_t>& from = src.*(d.member);

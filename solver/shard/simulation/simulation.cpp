@@ -171,41 +171,43 @@ void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
 /// constitutive update on the new state (method.md §8). Positions are set by the caller.
 /// `q_bar`: the averaged damage drivers of the owned rows (nonlocal damage), or null.
 void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
-                   const std::vector<Material>& mats, const std::vector<BodyInfo>& bodies,
-                   Jh2Update mode, const std::vector<double>* q_bar) {
+                   const std::vector<Material>& mats, Jh2Update mode,
+                   const std::vector<double>* q_bar) {
   std::exception_ptr error;
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const Material& m = mats[b];
-    const std::size_t k0 = bodies[b].first, k1 = k0 + bodies[b].count;
-    const bool nonlocal = q_bar && m.damage_length() > 0.0;
+  const std::size_t no = s.n_owned;
+  // One static loop over all owned rows, each with its body's material: the same split
+  // between threads as the passes that wrote the rates and the state. A loop per body splits
+  // each body in halves instead, and every thread then reads rows the other core has just
+  // written, a cache-line transfer per row that made this update as slow on 2 threads as on 1.
 #pragma omp parallel for schedule(static)
-    for (std::size_t k = k0; k < k1; ++k) {
-      const double eps = -dt * r.drho[k] / s.rho[k];  // ε from the stage state's ρ
-      const double rho = pade_density(n.rho[k], eps);
-      const Vec2 v0(n.vx[k], n.vy[k]);
-      const Vec2 v1 = v0 + dt * r.acceleration(k);
-      // Pair work at the mean velocity: exact discrete energy balance (rates.hpp).
-      const double e = n.e[k] + dt * r.energy_rate(k, 0.5 * (v0 + v1));
-      s.vx[k] = v1.x();
-      s.vy[k] = v1.y();
-      s.rho[k] = rho;
-      s.e[k] = e;
-      // Exceptions (an unconverged JH-2 solve, an EOS out of range) must not cross the
-      // OpenMP region: keep the first and rethrow after it.
-      try {
-        PointState out;
-        m.update(gather(n, k), r.strain_rate(k), dt, rho, e, mode, out,
-                 nonlocal ? std::optional<double>((*q_bar)[k]) : std::nullopt);
-        scatter(s, k, out);
-        s.cL[k] = m.longitudinal_speed(rho, e);
-        s.cS[k] = m.shear_speed(rho);
-      } catch (...) {
+  for (std::size_t k = 0; k < no; ++k) {
+    const Material& m = mats[static_cast<std::size_t>(s.body[k])];
+    const double eps = -dt * r.drho[k] / s.rho[k];  // ε from the stage state's ρ
+    const double rho = pade_density(n.rho[k], eps);
+    const Vec2 v0(n.vx[k], n.vy[k]);
+    const Vec2 v1 = v0 + dt * r.acceleration(k);
+    // Pair work at the mean velocity: exact discrete energy balance (rates.hpp).
+    const double e = n.e[k] + dt * r.energy_rate(k, 0.5 * (v0 + v1));
+    s.vx[k] = v1.x();
+    s.vy[k] = v1.y();
+    s.rho[k] = rho;
+    s.e[k] = e;
+    // Exceptions (an unconverged JH-2 solve, an EOS out of range) must not cross the
+    // OpenMP region: keep the first and rethrow after it.
+    try {
+      PointState out;
+      const bool nonlocal = q_bar && m.damage_length() > 0.0;
+      m.update(gather(n, k), r.strain_rate(k), dt, rho, e, mode, out,
+               nonlocal ? std::optional<double>((*q_bar)[k]) : std::nullopt);
+      scatter(s, k, out);
+      s.cL[k] = m.longitudinal_speed(rho, e);
+      s.cS[k] = m.shear_speed(rho);
+    } catch (...) {
 #pragma omp critical
-        if (!error) error = std::current_exception();
-      }
+      if (!error) error = std::current_exception();
     }
-    if (error) std::rethrow_exception(error);
   }
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace
@@ -298,7 +300,7 @@ void Simulation::advance(double max_dt) {
   auto update = [&](double span) {
     parallel::Agreed failed;
     try {
-      advance_state(s, n, im.rates, span, materials_, im.local_bodies, case_.numerics.jh2_update,
+      advance_state(s, n, im.rates, span, materials_, case_.numerics.jh2_update,
                     im.nonlocal.active() ? &im.q_bar : nullptr);
     } catch (const std::exception& ex) {
       failed = {true, comm_.rank(), ex.what(), "", "", 0.0};
