@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <iterator>
 
-#include <omp.h>
-
 #include "shard/particles/field_registry.hpp"
 
 namespace shard {
@@ -56,15 +54,12 @@ void ParticleStore::copy_owned_from(const ParticleStore& src) {
       dst.resize(src.n_owned);
   }
 #pragma omp parallel
-  {
-    const auto nt = static_cast<std::ptrdiff_t>(omp_get_num_threads());
-    const auto me = static_cast<std::ptrdiff_t>(omp_get_thread_num());
-    const std::ptrdiff_t lo = n * me / nt, hi = n * (me + 1) / nt;
-    for (const StoreField& d : kStoreFields) {
-      if (!carries(d.carrier)) continue;
-      const std::vector<double>& from = src.*(d.member);
-      std::copy(from.begin() + lo, from.begin() + hi, (this->*(d.member)).begin() + lo);
-    }
+  for (const StoreField& d : kStoreFields) {
+    if (!carries(d.carrier)) continue;
+    const double* from = (src.*(d.member)).data();
+    double* to = (this->*(d.member)).data();
+#pragma omp for schedule(static) nowait
+    for (std::ptrdiff_t k = 0; k < n; ++k) to[k] = from[k];
   }
   for (const IdentityField& d : kIdentityFields) {
     const std::vector<std::int32_t>& from = src.*(d.member);

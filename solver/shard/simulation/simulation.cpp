@@ -32,7 +32,6 @@ struct Simulation::Impl {
   ContactGap gap;
   NeighbourSchedule schedule;  // when to rebuild the lists (neighbour_schedule.hpp)
   std::unique_ptr<parallel::Domain> domain;  // several ranks only (parallel/domain.hpp)
-  std::vector<BodyInfo> local_bodies;        // the bodies' owned rows on this rank
   NonlocalAverage nonlocal;                  // bodies with a damage length (nonlocal_average.hpp)
   std::vector<double> q_bar;                 // its averaged damage drivers, by owned row
 
@@ -69,7 +68,6 @@ Simulation::Simulation(const Case& c, parallel::Communicator comm) : comm_(comm)
   for (const Material& m : materials_) lengths.push_back(m.damage_length());
   impl_->nonlocal = NonlocalAverage(std::move(lengths));
   impl_->start = store_;
-  impl_->local_bodies = bodies_;
   if (!comm_.serial()) impl_->domain = std::make_unique<parallel::Domain>(comm_);
   dt0_ = next_dt();
 }
@@ -84,7 +82,6 @@ double Simulation::next_dt() const {
 
 bool Simulation::distributed() const { return impl_->domain && impl_->domain->distributed(); }
 
-const std::vector<BodyInfo>& Simulation::local_bodies() const { return impl_->local_bodies; }
 
 parallel::DomainStats Simulation::domain_stats() const {
   return impl_->domain ? impl_->domain->stats() : parallel::DomainStats{};
@@ -94,24 +91,10 @@ void Simulation::set_balance(parallel::Balance b) {
   if (impl_->domain) impl_->domain->set_balance(b);
 }
 
-namespace {
-/// The bodies' owned rows: owned rows are in id order and a body's ids are consecutive.
-void find_local_bodies(const ParticleStore& s, const std::vector<BodyInfo>& bodies,
-                       std::vector<BodyInfo>& local) {
-  local = bodies;
-  for (BodyInfo& b : local) b.first = b.count = 0;
-  for (std::size_t k = 0; k < s.n_owned; ++k) {
-    BodyInfo& b = local[static_cast<std::size_t>(s.body[k])];
-    if (b.count++ == 0) b.first = k;
-  }
-}
-}  // namespace
-
 void Simulation::distribute() {
   Impl& im = *impl_;
   if (!im.domain || im.domain->distributed()) return;
   im.domain->distribute(store_);
-  find_local_bodies(store_, bodies_, im.local_bodies);
 }
 
 std::size_t Simulation::neighbour_builds() const { return impl_->schedule.builds(); }
@@ -244,7 +227,6 @@ void Simulation::advance(double max_dt) {
       // The halo also holds the nonlocal average's neighbours (within ℓ + skin).
       const double range = im.nonlocal.active() ? std::max(cutoff, im.nonlocal.reach() + skin) : cutoff;
       dom->rebalance(s, range, im.schedule.builds() > 0 ? &costs : nullptr);
-      find_local_bodies(s, bodies_, im.local_bodies);
     }
     im.stage.rebuild(s, time_, cutoff);
     im.nonlocal.rebuild(s, skin);

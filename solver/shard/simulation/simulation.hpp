@@ -130,8 +130,6 @@ class Simulation {
   bool distributed() const;
   /// Particles of the whole scene (every rank).
   std::size_t global_particles() const { return global_particles_; }
-  /// Owned particles of every body on this rank (first = the body's first owned row).
-  const std::vector<BodyInfo>& local_bodies() const;
   /// Per-rank halo sizes and traffic (zeros on one rank).
   parallel::DomainStats domain_stats() const;
   /// What the ranks' parts balance (parallel/domain.hpp; default: the particle count).
