@@ -35,6 +35,14 @@ Definitions, for every frame of RUN_DIR/particles.pvd (time t):
                particles of the last column of the run from the face whose fraction is >= 0.5.
                An integral measure: a one-particle failed layer along the surface or the axis,
                which moves front_connected, moves it only through its share of the section.
+  failed_length  the body's failed volume as a length: where a sharp front would stand that
+               had the whole cross-section failed behind it, nothing ahead, and the same
+               failed volume. With the columns' failed fractions f_c (as for front_section)
+               and their current slabs [e_c, e_c+1] (edges halfway between the mean distances
+               of neighbouring columns; the first and last slab as wide as their neighbours'
+               spacing), failed_length = e_0 + sum_c f_c (e_c+1 - e_c): the face's distance
+               plus the failed length of the body. It counts all failed material, the zone,
+               the spots ahead of it and a rear spall, each by its share of the section.
   Layers and neighbours are Lagrangian (shard_run.Layers): a surface particle stays in the
   surface layer however far it moves. A frame with no failed particle in a set gives NaN.
 
@@ -71,7 +79,7 @@ import numpy as np  # noqa: E402
 import figure_style as fs  # noqa: E402
 import shard_run  # noqa: E402
 
-COLUMNS = ["time", "front", "front_surface", "front_axis", "front_connected", "front_section"]
+COLUMNS = ["time", "front", "front_surface", "front_axis", "front_connected", "front_section", "failed_length"]
 _LENGTH = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "µm": 1e-6}
 
 
@@ -143,24 +151,39 @@ def attached_by_band(run: shard_run.Run, frame: int, bands: int, body: str = "ta
     return [(lo, hi - 1, _max_or_nan(dist[conn & (row >= lo) & (row < hi)])) for lo, hi in zip(edges, edges[1:])]
 
 
-def section_front(f, sel: np.ndarray, threshold: float, layers, weight_y: bool,
-                  origin_velocity: float) -> float:
-    """front_section of one frame (module docstring): `sel` marks the body's particles."""
+def section_profile(f, sel: np.ndarray, threshold: float, layers, weight_y: bool,
+                    origin_velocity: float) -> tuple[np.ndarray, np.ndarray]:
+    """(distance, fraction) of the lattice columns of one frame that have particles, face
+    first: each column's mean distance and its failed fraction (the failed share of its volume
+    at t = 0: weights y in an axisymmetric body, equal in a planar one). `sel` marks the body's
+    particles."""
     pos, found = layers.index_of(f.arrays["id"][sel])
-    if not found.any():
-        return math.nan
     col = layers.cols[pos[found]]
     rows = layers.rows[pos[found]]
     w = (layers.y0 / layers.spacing + rows + 0.5) if weight_y else np.ones(rows.size)  # ∝ y at t = 0
     failed = f.arrays["D"][sel][found] >= threshold
     total = np.bincount(col, weights=w, minlength=layers.n_cols)
     frac = np.bincount(col, weights=w * failed, minlength=layers.n_cols) / np.where(total > 0, total, 1.0)
+    dist = layers.sign * (f.points[sel][found][:, 0] - origin_velocity * f.time)
+    count = np.bincount(col, minlength=layers.n_cols)
+    present = count > 0
+    return np.bincount(col, weights=dist, minlength=layers.n_cols)[present] / count[present], frac[present]
+
+
+def section_fronts(f, sel: np.ndarray, threshold: float, layers, weight_y: bool,
+                   origin_velocity: float) -> tuple[float, float]:
+    """(front_section, failed_length) of one frame (module docstring)."""
+    dist, frac = section_profile(f, sel, threshold, layers, weight_y, origin_velocity)
+    if not frac.any():
+        return math.nan, math.nan
+    failed_length = math.nan
+    if dist.size >= 2:
+        edges = np.concatenate([[1.5 * dist[0] - 0.5 * dist[1]], 0.5 * (dist[1:] + dist[:-1]),
+                                [1.5 * dist[-1] - 0.5 * dist[-2]]])
+        failed_length = float(edges[0] + np.sum(frac * np.diff(edges)))
     below = np.flatnonzero(frac < 0.5)
-    last = (below[0] if below.size else layers.n_cols) - 1
-    if last < 0:
-        return math.nan
-    dist = layers.sign * (f.points[sel][found][col == last, 0] - origin_velocity * f.time)
-    return float(dist.mean())
+    last = (below[0] if below.size else frac.size) - 1
+    return (float(dist[last]) if last >= 0 else math.nan), failed_length
 
 
 def front_series(run: shard_run.Run, body: str = "target", threshold: float = 0.99,
@@ -185,11 +208,14 @@ def front_series(run: shard_run.Run, body: str = "target", threshold: float = 0.
         rows["front_axis"].append(_max_or_nan(dist[row == 0]))
         conn = attached_particles(layers, f.arrays["id"][failed])
         rows["front_connected"].append(_max_or_nan(dist[conn]))
-        rows["front_section"].append(section_front(f, sel, threshold, layers, weight_y, origin_velocity))
+        section, failed_length = section_fronts(f, sel, threshold, layers, weight_y, origin_velocity)
+        rows["front_section"].append(section)
+        rows["failed_length"].append(failed_length)
     return {k: np.array(v, dtype=float) for k, v in rows.items()}
 
 
-SERIES = {"connected": "front_connected", "front": "front", "surface": "front_surface", "axis": "front_axis"}
+SERIES = {"connected": "front_connected", "front": "front", "surface": "front_surface", "axis": "front_axis",
+          "failed": "failed_length"}
 JUMP_SPEED_FACTOR = 1.5  # × c_L: no stress wave carries failure faster
 JUMP_SLACK_SPACINGS = 2  # the lattice moves a front in steps of Δ
 
@@ -268,6 +294,26 @@ def write_csv(path: str, series: dict) -> None:
             f.write(",".join(repr(float(series[c][i])) for c in COLUMNS) + "\n")
 
 
+def parse_reference(text: str) -> tuple[float, float, str]:
+    """--reference TIME,LENGTH[,LABEL] -> (s, m, label)."""
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) < 2:
+        raise ValueError("--reference needs TIME,LENGTH[,LABEL]")
+    return shard_run.parse_time(parts[0]), parse_length(parts[1]), ",".join(parts[2:]) or "reference"
+
+
+def time_axes(ax, reference=None) -> None:
+    """A distance-against-time panel: the --reference point (if any), labels, limits, grid."""
+    if reference is not None:
+        rt, rx, label = reference
+        ax.plot([rt * 1e6], [rx * 1e3], "k*", ms=8, label=label)
+    ax.set_xlabel("time (µs)")
+    ax.set_ylabel("distance from the impact plane (mm)")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.grid(True, alpha=0.3)
+
+
 def plot(path: str, series: dict, title: str, fit: dict, jumps: dict, reference=None, width="single") -> None:
     fs.apply()
     import matplotlib.pyplot as plt
@@ -280,6 +326,8 @@ def plot(path: str, series: dict, title: str, fit: dict, jumps: dict, reference=
     ax.plot(t, series["front"] * 1e3, "--", color="0.35", lw=0.9, label="farthest failed particle (front)")
     ax.plot(t, series["front_surface"] * 1e3, ":", color="C1", lw=0.9, label="surface layer")
     ax.plot(t, series["front_axis"] * 1e3, "-.", color="C2", lw=0.9, label="axis layer")
+    ax.plot(t, series["failed_length"] * 1e3, "s-", color="C4", lw=1.2, ms=2.5,
+            label="failed volume as a length (failed_length)")
     if math.isfinite(fit["slope"]):
         use = fit["mask"]
         c = np.polyfit(series["time"][use], series[fit["column"]][use], 1)
@@ -289,14 +337,7 @@ def plot(path: str, series: dict, title: str, fit: dict, jumps: dict, reference=
     for i, (col, k) in enumerate(sorted(jumps.items(), key=lambda kv: kv[1])):
         ax.plot([t[k]], [series[col][k] * 1e3], "v", color="C3", ms=5,
                 label="jump: failure ahead of the front" if i == 0 else None)
-    if reference is not None:
-        rt, rx, label = reference
-        ax.plot([rt * 1e6], [rx * 1e3], "k*", ms=8, label=label)
-    ax.set_xlabel("time (µs)")
-    ax.set_ylabel("distance from the impact plane (mm)")
-    ax.set_xlim(left=0)
-    ax.set_ylim(bottom=0)
-    ax.grid(True, alpha=0.3)
+    time_axes(ax, reference)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2, fontsize=fs.FONT_PT - 1.5)
     if title:
         ax.set_title(title)
@@ -327,13 +368,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
 
     try:
-        reference = None
-        if args.reference:
-            parts = [p.strip() for p in args.reference.split(",")]
-            if len(parts) < 2:
-                raise ValueError("--reference needs TIME,LENGTH[,LABEL]")
-            reference = (shard_run.parse_time(parts[0]), parse_length(parts[1]),
-                         ",".join(parts[2:]) or "reference")
+        reference = parse_reference(args.reference) if args.reference else None
         fit_from = shard_run.parse_time(args.fit_from) if args.fit_from else None
         fit_to = shard_run.parse_time(args.fit_to) if args.fit_to else None
         if not 0 < args.threshold <= 1:
@@ -378,7 +413,8 @@ def main(argv=None) -> int:
           + (f", {beyond * 1e3:.3f} mm beyond the attached zone: failure detached from it"
              if math.isfinite(beyond) and beyond > 2 * spacing else ""))
     print(f"surface layer {mm(series['front_surface'][-1])}, axis layer {mm(series['front_axis'][-1])}")
-    print(f"half the cross-section failed (front_section) to {mm(series['front_section'][-1])}")
+    print(f"half the cross-section failed (front_section) to {mm(series['front_section'][-1])}; "
+          f"failed volume as a length of the whole section (failed_length): {mm(series['failed_length'][-1])}")
     if args.bands:
         try:
             by_band = attached_by_band(run, len(series["time"]) - 1, args.bands, args.body, args.threshold,

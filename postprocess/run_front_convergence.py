@@ -17,10 +17,13 @@ For each run, postprocess/failure_front.py (under --front-command) gives, at t =
 the pair's lab frame (half-model distance + 250 m/s × 20 µs):
   front_connected  the attached failed zone (D >= 0.99 joined to the impact face);
   front_section    where at least half of the cross-section has failed;
+  failed_length    the failed volume as the length of a wholly failed rod (from the initial
+                   impact plane, the lab frame's face position included);
   front_surface, front_axis  the surface and axis layers' farthest failed particle;
   speed            the least-squares speed of the attached zone while it grows (mm/µs, lab).
 CSV columns: rate_per_us, length_mm, spacing_mm, particles, steps, wall_seconds, threads,
-front_connected_mm, front_section_mm, front_surface_mm, front_axis_mm, speed_mm_per_us, run_dir.
+front_connected_mm, front_section_mm, front_surface_mm, front_axis_mm, speed_mm_per_us, run_dir,
+failed_length_mm.
 Exit status 0; 1 for bad arguments or a failed run or post-processing step.
 """
 
@@ -41,7 +44,7 @@ COM_SPEED = 250.0  # m/s: half-model frame -> lab frame of the pair
 END_TIME = 20e-6
 ROD = (100.0, 5.0)  # mm: length and radius, whole cells at every spacing
 COLUMNS = ["rate_per_us", "length_mm", "spacing_mm", "particles", "steps", "wall_seconds", "threads", "front_connected_mm",
-           "front_section_mm", "front_surface_mm", "front_axis_mm", "speed_mm_per_us", "run_dir"]
+           "front_section_mm", "front_surface_mm", "front_axis_mm", "speed_mm_per_us", "run_dir", "failed_length_mm"]
 
 
 def case_text(rate: float, length: float = 0.0) -> str:
@@ -97,6 +100,7 @@ def run_one(args, rate: float, length: float, spacing: float) -> dict:
             "wall_seconds": round(s["wall_seconds"], 1), "threads": s["threads"],
             "front_connected_mm": lab("front_connected"), "front_section_mm": lab("front_section"),
             "front_surface_mm": lab("front_surface"), "front_axis_mm": lab("front_axis"),
+            "failed_length_mm": lab("failed_length"),
             # failure_front's speed is the half model's; the lab frame adds the frame's 0.25 mm/µs
             "speed_mm_per_us": float(m.group(1)) + COM_SPEED * 1e-3 if m else float("nan"), "run_dir": out}
 
@@ -139,7 +143,7 @@ def main(argv=None) -> int:
     print(f"wrote {args.out}")
     for r in rows:
         print(f"rate {r['rate_per_us']:g}/us  ℓ {r['length_mm']:g} mm  Δ {r['spacing_mm']:g} mm: attached {r['front_connected_mm']:.1f} mm, "
-              f"half-section {r['front_section_mm']:.1f} mm, speed {r['speed_mm_per_us']:.2f} mm/us "
+              f"half-section {r['front_section_mm']:.1f} mm, failed length {r['failed_length_mm']:.1f} mm, speed {r['speed_mm_per_us']:.2f} mm/us "
               f"({r['steps']} steps, {r['wall_seconds']:.0f} s)")
     return 0
 

@@ -4,7 +4,8 @@
         [--runs-dir runs/speed_accuracy] [--threads 1] [--shard build/solver/app/shard]
         [--out figures/speed_accuracy.csv] [--plot FILE.png]
         [--reference-glass DIR] [--reference-bc4 DIR] [--front-command "xvfb-run -a pvpython"]
-        [--rerun-failed] [--dry-run] [--advice SCENE=TARGET ...]
+        [--glass-metric failed_length|front_connected] [--rerun-failed] [--dry-run]
+        [--advice SCENE=TARGET ...]
 
 For each scene it runs `shard run CASE --out RUNS_DIR/SCENE/NAME --threads T --quiet --set ...`
 over a grid of
@@ -25,14 +26,21 @@ coarsening; it is listed in the CSV with is_reference = 1).
 Scenes and error metrics:
   glass   the half model cases/glass_rod_pair_half.toml for every run (the pair in its
           centre-of-mass frame: half the particles, the same front; README "Glass rods"). The
-          metric is the attached failed zone, failure_front.py's `front_connected` column (the
-          README's "connected" — the quantity it compares with the paper's 28 mm, as `front`
-          jumps to the spalled rear end at fine spacing), at the frame at t = 20 µs, computed by
-          postprocess/failure_front.py run under --front-command. error = |front − front_ref|
-          (m). The CSV's front_connected is in the lab frame of the pair (half-model value
-          + 250 m/s × 20 µs = +5 mm, as the README's table); the shift cancels in the error. A
-          run without any failed zone attached to the face counts as front 0 (the contact plane).
-          Output: frames every 5 µs only (the metric needs t = 0 and t = 20 µs).
+          metric (--glass-metric) is, at the frame at t = 20 µs, computed by
+          postprocess/failure_front.py run under --front-command, either
+            failed_length (default)  the failed volume as the length of a wholly failed rod:
+                          the measure that comes closest to converging with the spacing
+                          (README "What converges": to 12 µs it does, at 20 µs the finest
+                          runs spread over 2.4 mm);
+            front_connected  the far end of the failed zone attached to the face, which does
+                          not converge (it grows as the spacing shrinks): an error against
+                          the reference run, not against the answer.
+          error = |metric − metric_ref| (m). The CSV has both, in the lab frame of the pair
+          (half-model value + 250 m/s × 20 µs = +5 mm, as the README's tables); the shift
+          cancels in the error. A run without any failure counts as 0 (the contact plane) in
+          both. The full grid's reference is Δ = 0.05 mm MUSCL/explicit (200 000 particles, the
+          finest run of the convergence table). Output: frames every 5 µs only (the metric
+          needs t = 0 and t = 20 µs).
   bc4     cases/bc4.toml coarsened like tests/scenes/CMakeLists.txt does, with a longer record
           (2.5 µs) and an 8 mm LiF window (instead of 24.84 mm; arithmetic at BC4_WINDOW). The
           strip is two rows wide at every spacing (see bc4_strip_rows; the case has five):
@@ -52,7 +60,8 @@ Scenes and error metrics:
 CSV columns: scene, spacing (m), reconstruction, jh2_update, cfl, particles, steps,
 particle_steps, wall_seconds, threads, error, error_metric, error_unit, is_reference,
 front_connected (glass, m, lab frame), precursor_amplitude (bc4, m/s), precursor_error (bc4,
-relative), max_velocity_error (bc4, m/s), status, run_dir, notes.
+relative), max_velocity_error (bc4, m/s), status, run_dir, notes, failed_length (glass, m, lab
+frame).
 
 Plain /usr/bin/python3 with numpy (matplotlib for the figure); the glass metric needs
 ParaView's pvpython and xvfb-run (failure_front.py also runs under /usr/bin/python3 if
@@ -87,7 +96,9 @@ import speed_accuracy  # noqa: E402
 DEFAULT_CFL = 0.3
 COLUMNS = ["scene", "spacing", "reconstruction", "jh2_update", "cfl", "particles", "steps", "particle_steps",
            "wall_seconds", "threads", "error", "error_metric", "error_unit", "is_reference", "front_connected",
-           "precursor_amplitude", "precursor_error", "max_velocity_error", "status", "run_dir", "notes"]
+           "precursor_amplitude", "precursor_error", "max_velocity_error", "status", "run_dir", "notes",
+           "failed_length"]
+GLASS_METRICS = ("failed_length", "front_connected")
 
 # --- the scenes ---------------------------------------------------------------------------
 
@@ -159,8 +170,8 @@ def scene_overrides(p: Point, end_time: float) -> tuple[str, list[str], str]:
             if not _whole_cells(length, p.spacing):
                 raise ValueError(f"glass spacing {p.spacing} m: the rod ({GLASS_ROD} m) is not whole cells")
         sets += ['output.interval="5 us"']
-        notes = ("half model cases/glass_rod_pair_half.toml; front_connected at 20 us, lab frame "
-                 "(half + 5 mm); frames every 5 us")
+        notes = ("half model cases/glass_rod_pair_half.toml; failed_length and front_connected at 20 us, "
+                 "lab frame (half + 5 mm); frames every 5 us")
         return GLASS_CASE, sets, notes
     for length in (BC4_FLYER, BC4_TARGET, BC4_WINDOW):
         if not _whole_cells(length, p.spacing):
@@ -197,8 +208,8 @@ class SceneGrid:
 # the glass grid halves from 1 mm; BC4's flyer rules out 80 µm (see the module docstring).
 GRIDS = {
     "full": {
-        "glass": SceneGrid((1.0e-3, 0.5e-3, 0.25e-3), 0.5e-3, (0.15, 0.5),
-                           Point("glass", 0.2e-3, "muscl", "explicit"), GLASS_TIME),
+        "glass": SceneGrid((1.0e-3, 0.5e-3, 0.25e-3, 0.2e-3), 0.5e-3, (0.15, 0.5),
+                           Point("glass", 0.05e-3, "muscl", "explicit"), GLASS_TIME),
         "bc4": SceneGrid((40e-6, 20e-6), 40e-6, (0.15, 0.5),
                          Point("bc4", 10e-6, "muscl", "explicit"), 2.5e-6),
     },
@@ -266,11 +277,16 @@ def run_point(shard: str, case: str, sets: list[str], run_dir: str, threads: int
 
 # --- metrics --------------------------------------------------------------------------------
 
-def glass_front(run_dir: str, front_command: list[str], out: str) -> float:
-    """front_connected (m, lab frame) at t = 20 µs, by failure_front.py; its CSV `out` is kept
-    as a cache (remade when older than the run's summary.json)."""
+def glass_front(run_dir: str, front_command: list[str], out: str) -> dict:
+    """{front_connected, failed_length} (m, lab frame) at t = 20 µs, by failure_front.py; its
+    CSV `out` is kept as a cache (remade when older than the run's summary.json or without
+    the failed_length column)."""
     summary = os.path.join(run_dir, "summary.json")
-    if not (os.path.isfile(out) and os.path.getmtime(out) >= os.path.getmtime(summary)):
+    fresh = os.path.isfile(out) and os.path.getmtime(out) >= os.path.getmtime(summary)
+    if fresh:
+        with open(out) as f:
+            fresh = "failed_length" in f.readline().strip().split(",")
+    if not fresh:
         cmd = front_command + [os.path.join(HERE, "failure_front.py"), run_dir, "--out", out]
         r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if r.returncode != 0:
@@ -280,8 +296,8 @@ def glass_front(run_dir: str, front_command: list[str], out: str) -> float:
     row = min(rows, key=lambda r: abs(r["time"] - GLASS_TIME))
     if abs(row["time"] - GLASS_TIME) > 1e-9:
         raise RuntimeError(f"{out}: no frame at {GLASS_TIME * 1e6:g} us (nearest {row['time'] * 1e6:g} us)")
-    half = row["front_connected"] if math.isfinite(row["front_connected"]) else 0.0
-    return half + GLASS_COM_SPEED * row["time"]
+    shift = GLASS_COM_SPEED * row["time"]
+    return {k: (row[k] if math.isfinite(row[k]) else 0.0) + shift for k in GLASS_METRICS}
 
 
 def bc4_record(run_dir: str) -> dict:
@@ -304,7 +320,7 @@ def bc4_record(run_dir: str) -> dict:
             "check": "" if rc == 0 else "; ".join(fails) or "check_plate_precursor failed"}
 
 
-def row_for(p: Point, run_dir: str, s: dict | None, notes: str) -> dict:
+def row_for(p: Point, run_dir: str, s: dict | None, notes: str, glass_metric: str = GLASS_METRICS[0]) -> dict:
     row = {c: "" for c in COLUMNS}
     row.update(scene=p.scene, spacing=p.spacing, reconstruction=p.reconstruction, jh2_update=p.jh2_update,
                cfl=p.cfl, run_dir=run_dir, notes=notes, is_reference=0, status=(s or {}).get("status", "missing"))
@@ -312,7 +328,7 @@ def row_for(p: Point, run_dir: str, s: dict | None, notes: str) -> dict:
         row.update(particles=s["particles"], steps=s["steps"], particle_steps=s["particles"] * s["steps"],
                    wall_seconds=s["wall_seconds"], threads=s.get("threads", ""))
     if p.scene == "glass":
-        row.update(error_metric="|front_connected - reference| at 20 us (half model)", error_unit="m")
+        row.update(error_metric=f"|{glass_metric} - reference| at 20 us (half model)", error_unit="m")
     else:
         row.update(error_metric="L1 time-mean |vx_A - reference|", error_unit="m/s")
     return row
@@ -329,7 +345,8 @@ def point_from_run(scene: str, run_dir: str) -> Point:
                  n.get("jh2_update", "explicit"), float(n.get("cfl", DEFAULT_CFL)))
 
 
-def fill_errors(scene: str, rows: list[dict], ref: dict, front_command: list[str]) -> None:
+def fill_errors(scene: str, rows: list[dict], ref: dict, front_command: list[str],
+                glass_metric: str = GLASS_METRICS[0]) -> None:
     """Metric and error of every completed row against the reference row `ref`."""
     done = [r for r in rows if r["status"] == "completed"]
     if ref["status"] != "completed":
@@ -337,10 +354,10 @@ def fill_errors(scene: str, rows: list[dict], ref: dict, front_command: list[str
         return
     if scene == "glass":
         for r in done:
-            r["front_connected"] = glass_front(r["run_dir"], front_command, r["front_cache"])
-        x_ref = ref["front_connected"]
+            r.update(glass_front(r["run_dir"], front_command, r["front_cache"]))
+        x_ref = ref[glass_metric]
         for r in done:
-            r["error"] = abs(r["front_connected"] - x_ref)
+            r["error"] = abs(r[glass_metric] - x_ref)
         return
     import plate_velocity as pv
     recs = {r["run_dir"]: bc4_record(r["run_dir"]) for r in done}
@@ -376,6 +393,8 @@ def main(argv=None) -> int:
     ap.add_argument("--plot", help="PNG (default: --out with .png)")
     ap.add_argument("--reference-glass", metavar="DIR", help="an external glass reference run (half model)")
     ap.add_argument("--reference-bc4", metavar="DIR", help="an external BC4 reference run (same coarsening)")
+    ap.add_argument("--glass-metric", choices=GLASS_METRICS, default=GLASS_METRICS[0],
+                    help="the glass error's quantity at 20 us (default failed_length, which converges)")
     ap.add_argument("--front-command", default="xvfb-run -a pvpython",
                     help="interpreter for failure_front.py (default: xvfb-run -a pvpython)")
     ap.add_argument("--rerun-failed", action="store_true", help="rerun grid points whose run failed numerically")
@@ -408,12 +427,12 @@ def main(argv=None) -> int:
                 case, sets, notes = scene_overrides(p, g.end_time)
                 run_dir = os.path.join(a.runs_dir, scene, p.name)
                 s = run_point(a.shard, case, sets, run_dir, a.threads, a.rerun_failed, a.dry_run)
-                rows.append(row_for(p, run_dir, s, notes))
+                rows.append(row_for(p, run_dir, s, notes, a.glass_metric))
                 rows[-1]["front_cache"] = os.path.join(run_dir, "failure_front.csv")
             if external[scene]:
                 ref_dir = os.path.abspath(external[scene])
                 s = read_summary(ref_dir)
-                ref = row_for(point_from_run(scene, ref_dir), ref_dir, s, "external reference")
+                ref = row_for(point_from_run(scene, ref_dir), ref_dir, s, "external reference", a.glass_metric)
                 # the external run's directory is left untouched: its front CSV goes here
                 ref["front_cache"] = os.path.join(a.runs_dir, scene,
                                                   f"external_{os.path.basename(ref_dir)}_failure_front.csv")
@@ -423,7 +442,7 @@ def main(argv=None) -> int:
                 ref["notes"] += "; reference (the grid's finest point)"
             ref["is_reference"] = 1
             if not a.dry_run:
-                fill_errors(scene, rows, ref, front_command)
+                fill_errors(scene, rows, ref, front_command, a.glass_metric)
             all_rows += rows
     except (ValueError, RuntimeError, OSError) as e:
         print(f"run_speed_accuracy.py: {e}", file=sys.stderr)

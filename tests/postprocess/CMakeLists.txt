@@ -74,6 +74,18 @@ pp_test(synthetic_front_missing_body
         COMMAND ${PY} ${PP}/failure_front.py ${SYN} --body nobody --out ${SYN}/none.csv REQUIRES pp_synth)
 set_tests_properties(postprocess.synthetic_front_missing_body PROPERTIES
   PASS_REGULAR_EXPRESSION "failure_front: .*no body named 'nobody' \\(bodies: impactor, target, witness\\)")
+# Several runs side by side: the synthetic run twice. At 2 µs its failed_length is the face
+# (0.2 mm) + 3 whole columns + 12/12.5 + 4.5/12.5 of a 1 mm column = 4.52 mm
+# (write_synthetic_run.py), and a run compared with itself differs by 0; the figure is written.
+pp_test(synthetic_front_convergence_plot REQUIRES pp_synth
+        COMMAND ${PY} ${PP}/plot_front_convergence.py ${SYN} ${SYN} --labels a,b --time 2us
+                --out ${SYN}/convergence.png)
+set_tests_properties(postprocess.synthetic_front_convergence_plot PROPERTIES
+  PASS_REGULAR_EXPRESSION "b: t = 2 µs  front_connected 4.70 mm  front_section 3.70 mm  failed_length 4.52 mm  \\(from the previous run: failed_length 0.00 mm, front_connected 0.00 mm\\)\nwrote .*convergence.png")
+pp_test(synthetic_front_convergence_labels REQUIRES pp_synth
+        COMMAND ${PY} ${PP}/plot_front_convergence.py ${SYN} --labels a,b --out ${SYN}/none.png)
+set_tests_properties(postprocess.synthetic_front_convergence_labels PROPERTIES
+  PASS_REGULAR_EXPRESSION "plot_front_convergence: --labels: 2 labels for 1 runs")
 
 # (b) coarse glass-rod runs (Δ = 0.5 mm, 5 µs; a few seconds each on one thread).
 # --force: a re-run of the suite replaces the previous run (shard run refuses otherwise)

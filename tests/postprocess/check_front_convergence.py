@@ -41,7 +41,7 @@ def last_and_at(run_dir, t):
 
 for r in rows:
     last, at2 = last_and_at(r["run_dir"], 2e-6)
-    for col in ("front_connected", "front_section"):
+    for col in ("front_connected", "front_section", "failed_length"):
         want = (float(last[col]) + 250.0 * 20e-6) * 1e3
         got = float(r[col + "_mm"])
         if not math.isclose(got, want, rel_tol=1e-3, abs_tol=1e-3):  # the CSV keeps 4 digits

@@ -14,7 +14,11 @@ initial layers gets the answers right. In frame n ≥ 1, target particle (k, l) 
 plus, in frame 3 only, an isolated failed particle at (k, l) = (15, 1): it sets `front` but
 not `front_connected`. front_section (ring-volume weights ∝ y = (l + ½) Δ, total 12.5 per
 column): at threshold 0.99 column 2n − 1 has rows 1–4 failed (12/12.5 ≥ ½) and column 2n
-only row 4 (4.5/12.5 < ½), so it is column 2n − 1; at 0.98 (the band counts) column 2n. Writes DIR/expected.csv (threshold 0.99, plane x = 0) and
+only row 4 (4.5/12.5 < ½), so it is column 2n − 1; at 0.98 (the band counts) column 2n.
+failed_length (columns 1 mm apart, so each slab is 1 mm and the face is 0.5 mm before column
+0): the face's distance plus the failed fractions' sum, at 0.99 (2n − 1) whole columns + 12/12.5
++ 4.5/12.5 (+ 1.5/12.5 for the spot in frame 3) mm; at 0.98 one whole column more. Writes
+DIR/expected.csv (threshold 0.99, plane x = 0) and
 DIR/expected_t098_v100.csv (threshold 0.98, plane x = 100 m/s · t), in failure_front.py's
 columns, from these formulas.
 """
@@ -117,18 +121,21 @@ with open(os.path.join(out, "particles.pvd"), "w") as f:
 
 def expected(threshold_band, V):
     """Rows of the expected CSV. threshold_band: the 0.985 band counts as failed."""
-    lines = ["time,front,front_surface,front_axis,front_connected,front_section"]
+    lines = ["time,front,front_surface,front_axis,front_connected,front_section,failed_length"]
     for n in range(4):
         t = n * US
         if n == 0:
-            lines.append(f"{t!r},nan,nan,nan,nan,nan")
+            lines.append(f"{t!r},nan,nan,nan,nan,nan,nan")
             continue
         last = {l: c(n, l) - (0 if threshold_band else 1) for l in range(NROW)}  # last failed column
         dist = lambda k: (k + 0.5) * MM + U * t - V * t  # noqa: E731
         conn = max(dist(last[l]) for l in range(NROW))
         front = max(conn, dist(15)) if n == 3 else conn
         section = dist(2 * n if threshold_band else 2 * n - 1)
-        lines.append(f"{t!r},{front!r},{dist(last[NROW - 1])!r},{dist(last[0])!r},{conn!r},{section!r}")
+        whole = 2 * n if threshold_band else 2 * n - 1  # columns failed across the whole section
+        failed = (whole + 12 / 12.5 + 4.5 / 12.5 + (1.5 / 12.5 if n == 3 else 0.0)) * MM
+        length = dist(0) - 0.5 * MM + failed
+        lines.append(f"{t!r},{front!r},{dist(last[NROW - 1])!r},{dist(last[0])!r},{conn!r},{section!r},{length!r}")
     return "\n".join(lines) + "\n"
 
 
