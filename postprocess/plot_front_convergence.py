@@ -27,7 +27,6 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # failure_front, figure_style, shard_run
-import numpy as np  # noqa: E402
 
 import failure_front as ff  # noqa: E402
 import figure_style as fs  # noqa: E402

@@ -82,7 +82,6 @@ double Simulation::next_dt() const {
 
 bool Simulation::distributed() const { return impl_->domain && impl_->domain->distributed(); }
 
-
 parallel::DomainStats Simulation::domain_stats() const {
   return impl_->domain ? impl_->domain->stats() : parallel::DomainStats{};
 }
