@@ -66,22 +66,30 @@ shard_extreme(impact.glass_8000.no_contact_gap ${XC}/impact_glass.toml --set ${v
               --set "numerics.contact_gap=0" --expect-interpenetration)
 
 # Courant number. CFL 0.05 (B4C, 10 m/s, 1 us, ~1900 steps) passes the bounds above.
-# Far above the measured limit (stable at 0.95, broken at 1.0: run_sweep.py, README "Reliability"):
-# CFL 20 through the shard_cfl_beyond harness (the parser caps numerics.cfl at 0.9) — the
-# instability grows until a particle's position is NaN or its density negative (step 217 of
-# the 10 us run, Release; at CFL 20–50 alike: the acceleration bound on the step then binds).
-# At CFL 1–3 it stays bounded and is NOT detected; CFL 5 reached a NaN in the Release build
-# but stayed bounded in the Debug (sanitizer) build, so the test takes a margin. CFL 10 did
-# fail (step ~170–190) until the partner pass's slip estimate at the contact changed
-# (interaction/frictionless_contact.hpp shear_free_slip); it now stays bounded for the 10 us
-# (314 steps), CFL 15 fails at step 130. The failure must end in exit 3 with the diagnosis,
-# status "failed", a checkpoint, and a run directory whose PVD and frames parse and whose
-# frames (the last good state included) are finite with ρ > 0 and D ∈ [0, 1].
+# Far above the measured limit (broken from 1.0: run_sweep.py, validation.md "The CFL limit"):
+# CFL 20 through the shard_cfl_beyond harness (the parser caps numerics.cfl at 0.9). The
+# energy-exact step conserves the total while the instability moves energy from internal to
+# kinetic, so a NaN or a negative density came only by chance (CFL 20 at step 217 in one build,
+# bounded for the whole run in the next, with particles at 74x the impact speed); the health
+# check's energy test catches it at the first step at CFL 3-50 and at step 147 at CFL 1. The
+# failure must end in exit 3 with the diagnosis, status "failed", a checkpoint, and a run
+# directory whose PVD and frames parse and whose frames (the last good state included) are
+# finite with ρ > 0 and D ∈ [0, 1].
 shard_extreme(cfl.b4c_0.05 ${XC}/impact_b4c.toml --set "body.flyer.velocity=[\"10 m/s\",\"0 m/s\"]"
               --set "numerics.cfl=0.05" --set "scene.end_time=1 us" --max-speed 11.2)
 shard_extreme(cfl.b4c_20_fails ${XC}/impact_b4c.toml --cfl-harness $<TARGET_FILE:shard_cfl_beyond> --cfl 20
               --set "body.flyer.velocity=[\"10 m/s\",\"0 m/s\"]" --set "scene.end_time=10 us"
               --set "output.interval=1 us" --expect-failure)
+# Beyond the limit energy moves from internal to kinetic while the total is conserved, so no
+# NaN need appear: the health check's energy test (the particles' internal energy, which a
+# stress-free start keeps >= 0, below -1 % of their kinetic energy) stops it within two steps
+# at twice the limit, for glass as for B4C; and at the parser's largest CFL, 0.9, the same
+# impact runs its 10 us with no particle faster than the impact (validation.md "The CFL limit").
+shard_extreme(cfl.glass_2_fails ${XC}/impact_glass.toml --cfl-harness $<TARGET_FILE:shard_cfl_beyond> --cfl 2
+              --set "body.flyer.velocity=[\"10 m/s\",\"0 m/s\"]" --set "scene.end_time=10 us"
+              --set "output.interval=1 us" --expect-failure)
+shard_extreme(cfl.b4c_0.9 ${XC}/impact_b4c.toml --set "body.flyer.velocity=[\"10 m/s\",\"0 m/s\"]"
+              --set "numerics.cfl=0.9" --set "scene.end_time=10 us" --max-speed 11.2)
 
 # Bodies three particles thick (B4C plates at 1 km/s) and very fine spacing (Δ = 2 µm glass).
 shard_extreme(thin_b4c ${XC}/thin_b4c.toml)

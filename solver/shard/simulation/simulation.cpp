@@ -194,6 +194,40 @@ void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
 
 }  // namespace
 
+// The second half of the health check: an instability that conserves energy. Every state a
+// body can reach from its reference state (ρ0, e = 0) has e ≥ 0 — compression, tension,
+// shear, plastic work and failure all store or dissipate energy — so the particles' internal
+// energy Σ m e cannot fall below zero; what the energy-exact step (method.md §8) then
+// conserves is the total, and a time step beyond the stability limit moves energy from
+// internal into kinetic: a 10 m/s B4C impact at 20× the CFL bound reached Σ m e = −880 times
+// the initial kinetic energy in its first step, and particles at 74× the impact speed,
+// without a NaN. Round-off and discretisation leave Σ m e within a tiny fraction of the
+// kinetic energy of zero, so the threshold −1 % of the kinetic energy is far from both. Over
+// this rank's owned particles; the diagnosis names the particle with the lowest e. Off for a
+// state set by hand (particles_mutable()), which may start with elastic energy e does not hold.
+parallel::Agreed Simulation::negative_internal_energy(const ParticleStore& s, std::int64_t step,
+                                                     double time) const {
+  const std::size_t no = s.n_owned;
+  double internal = 0, kinetic = 0;
+#pragma omp parallel for reduction(+ : internal, kinetic) schedule(static)
+  for (std::size_t k = 0; k < no; ++k) {
+    internal += s.mass[k] * s.e[k];
+    kinetic += 0.5 * s.mass[k] * (s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
+  }
+  if (!(internal < -0.01 * kinetic)) return {};
+  std::size_t low = 0;
+  for (std::size_t k = 1; k < no; ++k)
+    if (s.e[k] < s.e[low]) low = k;
+  std::ostringstream msg;
+  msg << "numerical failure: the particles' internal energy is negative, " << internal / kinetic
+      << " times their kinetic energy (energy moved from internal to kinetic, as a time step "
+         "beyond the stability limit does); lowest: particle "
+      << s.id[low] << " of body " << bodies_[static_cast<std::size_t>(s.body[low])].name
+      << ": energy = " << s.e[low] << " J/kg at step " << step << ", t = " << time << " s";
+  return {true, s.id[low], msg.str(), bodies_[static_cast<std::size_t>(s.body[low])].name, "energy",
+          s.e[low]};
+}
+
 void Simulation::advance(double max_dt) {
   Impl& im = *impl_;
   ParticleStore& s = store_;
@@ -372,6 +406,8 @@ void Simulation::advance(double max_dt) {
         << value << (why.empty() ? "" : " (" + why + ")") << " at step " << step_ + 1
         << ", t = " << time_ + dt << " s";
     failure = {true, pid, msg.str(), body, bad, value};
+  } else if (energy_test_) {
+    failure = negative_internal_energy(s, step_ + 1, time_ + dt);
   }
   if (dom) failure = dom->agree(failure);
   if (failure.raised) {

@@ -109,7 +109,13 @@ class Simulation {
 
   const Case& scene_case() const { return case_; }
   const ParticleStore& particles() const { return store_; }
-  ParticleStore& particles_mutable() { return store_; }
+  /// The state, to set by hand (tests, studies). The health check's energy test assumes the
+  /// stress-free reference start the scene builder makes (e ≥ 0 is then a bound); a state set
+  /// by hand may hold elastic energy that e does not count, so the test is off from then on.
+  ParticleStore& particles_mutable() {
+    energy_test_ = false;
+    return store_;
+  }
   const std::vector<Material>& materials() const { return materials_; }  // one per body
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
   const std::vector<ProbeGauge>& probes() const { return probes_; }
@@ -137,6 +143,10 @@ class Simulation {
   void set_balance(parallel::Balance b);
 
  private:
+  /// The health check's energy test (simulation.cpp): a diagnosis if the owned particles'
+  /// internal energy is negative beyond round-off, else nothing raised.
+  parallel::Agreed negative_internal_energy(const ParticleStore& s, std::int64_t step, double time) const;
+
   struct Impl;
   parallel::Communicator comm_;
   std::size_t global_particles_ = 0;
@@ -150,6 +160,7 @@ class Simulation {
   double last_dt_ = 0;
   double dt0_ = 0;
   std::size_t contact_impulses_ = 0;
+  bool energy_test_ = true;  // particles_mutable() turns it off
   StepVote last_vote_;
   StepProfile profile_;
   std::unique_ptr<Impl> impl_;
