@@ -43,6 +43,21 @@ TEST_P(KernelTest, DerivativeMatchesFiniteDifference) {
   EXPECT_EQ(k.abs_derivative(2.0 * h), 0.0);
 }
 
+// The gradient passes take |W'|/r in closed form (no division for the Wendland kernel): it
+// must be |W'| divided by r to a few roundings (each side is a handful of rounded products,
+// so 1e-14 relative), and zero at and beyond the support.
+TEST_P(KernelTest, DerivativeOverRadiusIsDerivativeDividedByRadius) {
+  const double h = 1.5e-4;
+  const Kernel k(GetParam(), h);
+  for (double q = 0.013; q < 2.0; q += 0.07) {
+    const double r = q * h;
+    const double expected = k.abs_derivative(r) / r;
+    EXPECT_NEAR(k.abs_derivative_over_r(simd::Pack<1>(r)).v, expected, 1e-14 * expected) << "q = " << q;
+  }
+  EXPECT_EQ(k.abs_derivative_over_r(simd::Pack<1>(2.0 * h)).v, 0.0);
+  EXPECT_EQ(k.abs_derivative_over_r(simd::Pack<1>(3.0 * h)).v, 0.0);
+}
+
 TEST_P(KernelTest, LatticeMomentNearIdentityAtDefaultSmoothingLength) {
   // Σ_j V_j ∇W ⊗ x_ij on the square lattice: the discrete version of ∫ ∇W ⊗ x dA = I that
   // every divergence and gradient in the pair sums rests on. Its error scales the long-wave

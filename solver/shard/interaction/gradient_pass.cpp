@@ -81,7 +81,7 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
           }
         const auto use = gradient_partner(a, b) && inside;
         const R r = simd::sqrt(r2);
-        const R wr = kern.abs_derivative(r) / r;
+        const R wr = kern.abs_derivative_over_r(r);
         R c[K];
         gradient_terms<F>(a, b, dx, dy, wr, c);
         for (int k = 0; k < K; ++k) acc[k] = simd::select(use, acc[k] + c[k], acc[k]);
@@ -205,7 +205,7 @@ void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, co
         b.vy = vy;
         any = true;
       }
-      const R wr = kern.abs_derivative(r) / r;
+      const R wr = kern.abs_derivative_over_r(r);
       R c[K];
       gradient_terms<F>(a, b, dx, dy, wr, c);
       for (int k = 0; k < K; ++k) acc[k] = acc[k] + c[k];
@@ -263,7 +263,7 @@ void body_colours(PairInputs& t, const NeighbourList& nl, const Kernel& kern) {
         body[n++] = bb;
       }
       const R r = simd::sqrt(r2);
-      const R wr = kern.abs_derivative(r) / r;
+      const R wr = kern.abs_derivative_over_r(r);
       cx[k] += (b.vol * (wr * dx)).lane(0);  // V_b ∇_a W, as the body slot sums it
       cy[k] += (b.vol * (wr * dy)).lane(0);
     }

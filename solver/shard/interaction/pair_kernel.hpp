@@ -84,39 +84,56 @@ struct PairContactT {
 
 namespace kernel_detail {
 
+/// The pair direction n and the products of its components that the stress projections
+/// use: n_x², n_y², 2 n_x n_y, n_x n_y and n_x² − n_y², formed once per pair. All are even in
+/// n, so the projections below are as exact under n → −n as the vector forms.
+template <class R>
+struct PairFrame {
+  R nx, ny, nxx, nyy, nxy2, nxy, dn;
+};
+
+template <class R>
+SHARD_INLINE PairFrame<R> pair_frame(R nx, R ny) {
+  const R nxy = nx * ny;
+  return {nx, ny, nx * nx, ny * ny, nxy + nxy, nxy, nx * nx - ny * ny};
+}
+
+/// σn = n·σ·n and τ = t·σ·n, t = (−n_y, n_x), of an in-plane stress (or a stress increment):
+/// σ_xx n_x² + σ_yy n_y² + 2 σ_xy n_x n_y and (σ_yy − σ_xx) n_x n_y + σ_xy (n_x² − n_y²).
+template <class R>
+SHARD_INLINE void normal_shear(R sxx, R syy, R sxy, const PairFrame<R>& f, R& sn, R& tau) {
+  sn = sxx * f.nxx + syy * f.nyy + sxy * f.nxy2;
+  tau = (syy - sxx) * f.nxy + sxy * f.dn;
+}
+
 /// Project a particle on the pair frame (method.md §1): u = v·n, w = v·t, σn = n·σ·n,
 /// τ = t·σ·n, t = (−n_y, n_x).
 template <class R>
-SHARD_INLINE ContactStateT<R> project(const PairParticle<R>& p, R nx, R ny) {
-  const R tx = -ny, ty = nx;
+SHARD_INLINE ContactStateT<R> project(const PairParticle<R>& p, const PairFrame<R>& f) {
   ContactStateT<R> c;
-  c.u = p.vx * nx + p.vy * ny;
-  c.w = p.vx * tx + p.vy * ty;
-  const R fx = p.sxx * nx + p.sxy * ny;  // σ·n
-  const R fy = p.sxy * nx + p.syy * ny;
-  c.sn = fx * nx + fy * ny;
-  c.tau = fx * tx + fy * ty;
+  c.u = p.vx * f.nx + p.vy * f.ny;
+  c.w = p.vy * f.nx - p.vx * f.ny;
+  normal_shear(p.sxx, p.syy, p.sxy, f, c.sn, c.tau);
   c.Z = p.Z;
   c.Zs = p.Zs;
   return c;
 }
 
+template <class R>
+SHARD_INLINE ContactStateT<R> project(const PairParticle<R>& p, R nx, R ny) {
+  return project(p, pair_frame(nx, ny));
+}
+
 /// Increments of (u, w, σn, τ) over the pair vector d from a particle's gradients.
 template <class R>
-SHARD_INLINE void increments(const PairParticle<R>& p, R dx, R dy, R nx, R ny, R out[4]) {
+SHARD_INLINE void increments(const PairParticle<R>& p, R dx, R dy, const PairFrame<R>& f, R out[4]) {
   using G = PairInputs;
-  const R tx = -ny, ty = nx;
   const R dvx = p.g[G::vxx] * dx + p.g[G::vxy] * dy;  // (∇v) d
   const R dvy = p.g[G::vyx] * dx + p.g[G::vyy] * dy;
-  out[0] = dvx * nx + dvy * ny;
-  out[1] = dvx * tx + dvy * ty;
-  const R sxx = p.g[G::sxx_x] * dx + p.g[G::sxx_y] * dy;
-  const R syy = p.g[G::syy_x] * dx + p.g[G::syy_y] * dy;
-  const R sxy = p.g[G::sxy_x] * dx + p.g[G::sxy_y] * dy;
-  const R fx = sxx * nx + sxy * ny;
-  const R fy = sxy * nx + syy * ny;
-  out[2] = fx * nx + fy * ny;
-  out[3] = fx * tx + fy * ty;
+  out[0] = dvx * f.nx + dvy * f.ny;
+  out[1] = dvy * f.nx - dvx * f.ny;
+  normal_shear(p.g[G::sxx_x] * dx + p.g[G::sxx_y] * dy, p.g[G::syy_x] * dx + p.g[G::syy_y] * dy,
+               p.g[G::sxy_x] * dx + p.g[G::sxy_y] * dy, f, out[2], out[3]);
 }
 
 /// The contact rule of the pair (method.md §5), symmetric in the two sides: the stronger of
@@ -146,14 +163,15 @@ SHARD_INLINE PairContactT<R> contact_pair(const PairParticle<R>& l, const PairPa
   using simd::min, simd::select;
   using kernel_detail::project;
   using G = PairInputs;
-  ContactStateT<R> L = project(l, nx, ny);
-  ContactStateT<R> Rt = project(r, nx, ny);
+  const kernel_detail::PairFrame<R> frame = kernel_detail::pair_frame(nx, ny);
+  ContactStateT<R> L = project(l, frame);
+  ContactStateT<R> Rt = project(r, frame);
   [[maybe_unused]] decltype(L.u > R(0.0)) smooth{};
   if constexpr (Recon::needs_gradients) {
     using Lim = typename Recon::limiter;
     R a[4], b[4];
-    kernel_detail::increments(l, dx, dy, nx, ny, a);
-    kernel_detail::increments(r, dx, dy, nx, ny, b);
+    kernel_detail::increments(l, dx, dy, frame, a);
+    kernel_detail::increments(r, dx, dy, frame, b);
     // Strong shock: the pair closes faster than min(c_l, c_r)/3 → first order.
     smooth = !(L.u - Rt.u > min(l.c, r.c) / R(3.0));
     const R du = Rt.u - L.u, dw = Rt.w - L.w, dsn = Rt.sn - L.sn, dtau = Rt.tau - L.tau;
@@ -347,16 +365,16 @@ SHARD_INLINE void slip_free_velocity(const PairParticle<R>& a, const PairParticl
 template <int F, class R>
 SHARD_INLINE void gradient_terms(const PairParticle<R>& a, const PairParticle<R>& b, R dx, R dy, R wd_over_r,
                     R out[4 + 2 * F]) {
-  const R gx = wd_over_r * dx, gy = wd_over_r * dy;  // ∇_a W
-  const R V = b.vol;
-  out[0] = V * gx * dx;
-  out[1] = V * gx * dy;
-  out[2] = V * gy * dx;
-  out[3] = V * gy * dy;
+  const R Vw = b.vol * wd_over_r;
+  const R Vgx = Vw * dx, Vgy = Vw * dy;  // V_b ∇_a W
+  out[0] = Vgx * dx;
+  out[1] = Vgx * dy;
+  out[2] = Vgy * dx;
+  out[3] = Vgy * dy;
   const R dq[5] = {b.vx - a.vx, b.vy - a.vy, b.sxx - a.sxx, b.syy - a.syy, b.sxy - a.sxy};
   for (int f = 0; f < F; ++f) {
-    out[4 + 2 * f] = V * dq[f] * gx;
-    out[5 + 2 * f] = V * dq[f] * gy;
+    out[4 + 2 * f] = dq[f] * Vgx;
+    out[5 + 2 * f] = dq[f] * Vgy;
   }
 }
 

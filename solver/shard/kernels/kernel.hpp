@@ -59,6 +59,18 @@ class Kernel {
     return select(q < R(1.0), inner, select(q < R(2.0), outer, R(0.0)));
   }
 
+  /// |dW/dr| / r, the factor of the pair vector in ∇W (the gradient sums). For the Wendland
+  /// kernel q/r = 1/h cancels the division: 5 (norm/h²) (1 − q/2)³.
+  template <class R>
+  SHARD_INLINE R abs_derivative_over_r(R r) const {
+    if (kind_ == KernelKind::wendland_c2) {
+      const R q = r * R(inv_h_);
+      const R a = R(1.0) - R(0.5) * q;
+      return select(q < R(2.0), R(5.0 * dnorm_ * inv_h_) * a * a * a, R(0.0));
+    }
+    return abs_derivative(r) / r;
+  }
+
  private:
   KernelKind kind_;
   double h_;
