@@ -16,10 +16,14 @@
 //    the image is within the gap and approaching (a moving wall's velocity included).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "scenes.hpp"
 #include "shard/interaction/contact_gap.hpp"
+#include "shard/particles/neighbour_list.hpp"
 #include "shard/simulation/simulation.hpp"
 
 namespace shard {
@@ -129,6 +133,59 @@ TEST(ContactGap, LeavesOtherPairsAlone) {
     ring.mass[k] *= 2 * M_PI * ring.y[k];
   }
   EXPECT_FALSE(untouched(ring, ContactGap{0.5, kDx, true}));
+}
+
+// enforce_contact_gap reads only the lists of rows near another body's bounding box (a
+// candidate is closer than fraction × Δ); it must apply exactly the impulses of the plain
+// sweep the header describes — every row's lower-key neighbours, in row and key order —
+// bit for bit: three blocks of three bodies, two pressed together along a jittered
+// interface (candidates), one far off, with a row of a fourth body at the corner of one.
+TEST(ContactGap, BoundingBoxesSkipOnlyRowsWithoutCandidates) {
+  ParticleStore s;
+  const int n_side = 12;
+  std::vector<std::array<double, 3>> pts;  // x, y, body
+  for (int a = 0; a < n_side; ++a)
+    for (int b = 0; b < n_side; ++b) {
+      const double jitter = 0.05 * kDx * std::sin(1.7 * a + 2.3 * b);
+      pts.push_back({(a + 0.5) * kDx + jitter, (b + 0.5) * kDx, 0});
+      pts.push_back({(n_side + a - 0.2) * kDx - jitter, (b + 0.8) * kDx, 1});
+      pts.push_back({(a + 0.5) * kDx + 1e-2, (b + 0.5) * kDx, 2});
+    }
+  // 0.35 Δ diagonally off body 1's top-right particle, outside its box in x and in y
+  pts.push_back({(2 * n_side - 1.2 + 0.25) * kDx, (n_side - 0.2 + 0.25) * kDx, 3});
+  s.resize_owned(pts.size());
+  std::vector<std::int64_t> key(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    s.x[k] = pts[k][0];
+    s.y[k] = pts[k][1];
+    s.body[k] = static_cast<std::int32_t>(pts[k][2]);
+    s.mass[k] = kRho0 * kDx * kDx;
+    s.rho[k] = kRho0;
+    s.e[k] = 0.0;
+    s.id[k] = static_cast<std::int32_t>(k);
+    s.vx[k] = s.body[k] == 0 ? 50.0 : -50.0;
+    s.vy[k] = 10.0 * std::cos(3.1 * static_cast<double>(k));
+    key[k] = static_cast<std::int64_t>(k);
+  }
+  s.vx.back() = s.vy.back() = -300.0;  // the corner row runs into body 1
+  NeighbourList list;
+  NeighbourWorkspace work;
+  build_neighbour_list(s.x.data(), s.y.data(), key.data(), s.n_owned, s.n_owned, 2.0 * kDx,
+                       static_cast<std::int32_t>(s.n_owned), list, work);
+  const ParticleStore start = s;
+  ParticleStore plain = s;
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < plain.n_owned; ++i)
+    for (int q = static_cast<int>(list.lower[i]); q < list.count[i]; ++q) {
+      const auto j = static_cast<std::size_t>(list.neighbour(i, q));
+      if (contact_gap_candidate(plain, i, j, kGap) && contact_gap_impulse(plain, i, j, kGap)) ++expected;
+    }
+  ASSERT_GE(expected, static_cast<std::size_t>(n_side / 2));  // the interface is in contact
+  ASSERT_NE(plain.vx.back(), start.vx.back());                 // and so is the corner row
+  EXPECT_EQ(enforce_contact_gap(s, list, kGap), expected);
+  EXPECT_EQ(s.vx, plain.vx);
+  EXPECT_EQ(s.vy, plain.vy);
+  EXPECT_EQ(s.e, plain.e);
 }
 
 /// Particle 0 of two_particles() near a wall through the origin with unit normal n, at

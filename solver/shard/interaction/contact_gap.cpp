@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 namespace shard {
 
@@ -71,12 +73,53 @@ std::size_t enforce_wall_gap(ParticleStore& s, const std::vector<WallSpec>& wall
 std::size_t enforce_contact_gap(ParticleStore& s, const NeighbourList& list, const ContactGap& g) {
   if (!(g.fraction > 0.0)) return 0;
   const std::size_t no = s.n_owned;
+  // Each body's bounding box (exact min/max: any thread split gives the same boxes). A pair
+  // is a candidate only closer than fraction × the touching distance ≤ fraction × Δ, so a row
+  // farther than that from every other body's box has none and its list is not read.
+  int nb = 0;
+  for (std::size_t i = 0; i < no; ++i) nb = std::max(nb, s.body[i] + 1);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> box(4 * static_cast<std::size_t>(nb));  // x0, x1, y0, y1 per body
+  for (int b = 0; b < nb; ++b) {
+    box[4 * b] = box[4 * b + 2] = inf;
+    box[4 * b + 1] = box[4 * b + 3] = -inf;
+  }
+#pragma omp parallel
+  {
+    std::vector<double> mine(box);
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < no; ++i) {
+      double* m = &mine[4 * static_cast<std::size_t>(s.body[i])];
+      m[0] = std::min(m[0], s.x[i]);
+      m[1] = std::max(m[1], s.x[i]);
+      m[2] = std::min(m[2], s.y[i]);
+      m[3] = std::max(m[3], s.y[i]);
+    }
+#pragma omp critical
+    for (std::size_t k = 0; k < box.size(); k += 4) {
+      box[k] = std::min(box[k], mine[k]);
+      box[k + 1] = std::max(box[k + 1], mine[k + 1]);
+      box[k + 2] = std::min(box[k + 2], mine[k + 2]);
+      box[k + 3] = std::max(box[k + 3], mine[k + 3]);
+    }
+  }
+  const double reach = g.fraction * g.spacing * (1.0 + 1e-9);
+  auto near_other_body = [&](std::size_t i) {
+    for (int b = 0; b < nb; ++b) {
+      if (b == s.body[i]) continue;
+      const double* m = &box[4 * static_cast<std::size_t>(b)];
+      if (s.x[i] > m[0] - reach && s.x[i] < m[1] + reach && s.y[i] > m[2] - reach && s.y[i] < m[3] + reach)
+        return true;
+    }
+    return false;
+  };
   // Which rows have a candidate pair, found in parallel: the candidates depend on positions
   // and cell widths only, which the impulses leave alone, so the serial sweep below visits
   // the same pairs in the same order as a sweep over every row (a few rows at interfaces).
   std::vector<std::uint8_t> has(no, 0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < no; ++i)
+  for (std::size_t i = 0; i < no; ++i) {
+    if (!near_other_body(i)) continue;
     for (int q = static_cast<int>(list.lower[i]); q < list.count[i]; ++q) {
       const auto j = static_cast<std::size_t>(list.neighbour(i, q));
       if (j < no && contact_gap_candidate(s, i, j, g)) {
@@ -84,6 +127,7 @@ std::size_t enforce_contact_gap(ParticleStore& s, const NeighbourList& list, con
         break;
       }
     }
+  }
   std::size_t impulses = 0;
   for (std::size_t i = 0; i < no; ++i) {
     if (!has[i]) continue;
