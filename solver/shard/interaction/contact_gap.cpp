@@ -77,6 +77,7 @@ std::size_t enforce_contact_gap(ParticleStore& s, const NeighbourList& list, con
   // is a candidate only closer than fraction × the touching distance ≤ fraction × Δ, so a row
   // farther than that from every other body's box has none and its list is not read.
   int nb = 0;
+#pragma omp parallel for reduction(max : nb) schedule(static)
   for (std::size_t i = 0; i < no; ++i) nb = std::max(nb, s.body[i] + 1);
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<double> box(4 * static_cast<std::size_t>(nb));  // x0, x1, y0, y1 per body

@@ -203,29 +203,24 @@ void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
 // the initial kinetic energy in its first step, and particles at 74× the impact speed,
 // without a NaN. Round-off and discretisation leave Σ m e within a tiny fraction of the
 // kinetic energy of zero, so the threshold −1 % of the kinetic energy is far from both. Over
-// this rank's owned particles; the diagnosis names the particle with the lowest e. Off for a
+// this rank's owned particles (`internal` = Σ m e and `kinetic` = Σ ½ m v², summed by the
+// health check's pass); the diagnosis names the particle with the lowest e. Off for a
 // state set by hand (particles_mutable()), which may start with elastic energy e does not hold.
-parallel::Agreed Simulation::negative_internal_energy(const ParticleStore& s, std::int64_t step,
+parallel::Agreed Simulation::negative_internal_energy(const ParticleStore& s, double internal,
+                                                     double kinetic, std::int64_t step,
                                                      double time) const {
-  const std::size_t no = s.n_owned;
-  double internal = 0, kinetic = 0;
-#pragma omp parallel for reduction(+ : internal, kinetic) schedule(static)
-  for (std::size_t k = 0; k < no; ++k) {
-    internal += s.mass[k] * s.e[k];
-    kinetic += 0.5 * s.mass[k] * (s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
-  }
   if (!(internal < -0.01 * kinetic)) return {};
   std::size_t low = 0;
-  for (std::size_t k = 1; k < no; ++k)
+  for (std::size_t k = 1; k < s.n_owned; ++k)
     if (s.e[k] < s.e[low]) low = k;
+  const std::string& body = bodies_[static_cast<std::size_t>(s.body[low])].name;
   std::ostringstream msg;
   msg << "numerical failure: the particles' internal energy is negative, " << internal / kinetic
       << " times their kinetic energy (energy moved from internal to kinetic, as a time step "
          "beyond the stability limit does); lowest: particle "
-      << s.id[low] << " of body " << bodies_[static_cast<std::size_t>(s.body[low])].name
-      << ": energy = " << s.e[low] << " J/kg at step " << step << ", t = " << time << " s";
-  return {true, s.id[low], msg.str(), bodies_[static_cast<std::size_t>(s.body[low])].name, "energy",
-          s.e[low]};
+      << s.id[low] << " of body " << body << ": energy = " << s.e[low] << " J/kg at step " << step
+      << ", t = " << time << " s";
+  return {true, s.id[low], msg.str(), body, "energy", s.e[low]};
 }
 
 void Simulation::advance(double max_dt) {
@@ -386,11 +381,15 @@ void Simulation::advance(double max_dt) {
     // A particle that left every body's reach (outside the reach box, or behind a wall).
     return im.reach.violation(s.x[k], s.y[k], time_ + dt, value);
   };
+  // The same pass sums the energies of the energy test below.
   std::size_t first_bad = no;
-#pragma omp parallel for reduction(min : first_bad) schedule(static)
+  double internal = 0, kinetic = 0;
+#pragma omp parallel for reduction(min : first_bad) reduction(+ : internal, kinetic) schedule(static)
   for (std::size_t k = 0; k < no; ++k) {
     double v;
     if (bad_field(k, v)) first_bad = std::min(first_bad, k);
+    internal += s.mass[k] * s.e[k];
+    kinetic += 0.5 * s.mass[k] * (s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
   }
   // The first bad particle of the scene is the lowest id (owned rows are in id order).
   parallel::Agreed failure;
@@ -407,7 +406,7 @@ void Simulation::advance(double max_dt) {
         << ", t = " << time_ + dt << " s";
     failure = {true, pid, msg.str(), body, bad, value};
   } else if (energy_test_) {
-    failure = negative_internal_energy(s, step_ + 1, time_ + dt);
+    failure = negative_internal_energy(s, internal, kinetic, step_ + 1, time_ + dt);
   }
   if (dom) failure = dom->agree(failure);
   if (failure.raised) {

@@ -144,8 +144,10 @@ class Simulation {
 
  private:
   /// The health check's energy test (simulation.cpp): a diagnosis if the owned particles'
-  /// internal energy is negative beyond round-off, else nothing raised.
-  parallel::Agreed negative_internal_energy(const ParticleStore& s, std::int64_t step, double time) const;
+  /// internal energy Σ m e is negative beyond round-off against their kinetic energy, else
+  /// nothing raised.
+  parallel::Agreed negative_internal_energy(const ParticleStore& s, double internal, double kinetic,
+                                            std::int64_t step, double time) const;
 
   struct Impl;
   parallel::Communicator comm_;
