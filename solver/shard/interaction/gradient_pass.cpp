@@ -74,11 +74,14 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
         const R dx = b.bx + (b.px - a.px), dy = b.by + (b.py - a.py);  // pair_inputs.hpp
         const R r2 = dx * dx + dy * dy;
         const auto inside = r2 < support2;
-        for (int bits = inside.bits(), l = 0; bits; bits >>= 1, ++l)
-          if (bits & 1) {
-            if (out) out[static_cast<std::size_t>(count[l]) * B + static_cast<std::size_t>(l)] = static_cast<std::uint8_t>(s);
-            ++count[l];
-          }
+        // Branch-free (which lanes are inside is unpredictable): every lane stores s at its next
+        // free entry and advances only if inside; a store that does not advance is overwritten
+        // by the lane's next entry or by kNone below. count[l] <= s, so it stays in the block.
+        const int bits = inside.bits();
+        for (int l = 0; l < W; ++l) {
+          if (out) out[static_cast<std::size_t>(count[l]) * B + static_cast<std::size_t>(l)] = static_cast<std::uint8_t>(s);
+          count[l] += (bits >> l) & 1;
+        }
         const auto use = gradient_partner(a, b) && inside;
         const R r = simd::sqrt(r2);
         const R wr = kern.abs_derivative_over_r(r);
