@@ -274,8 +274,8 @@ void swap_is_exact(std::uint32_t seed) {
     const double dx = 2e-4 * u(gen), dy = 2e-4 * u(gen);
     const PairGeometry<double> ga = pair_geometry(dx, dy, kern), gb = pair_geometry(-dx, -dy, kern);
     PairContactT<double> ca, cb;
-    const PairRatesT<double> ra = pair_rates<Recon, kArtificial>(a, b, dx, dy, ga, kern, 1.0 / kern.value(1e-4), &ca);
-    const PairRatesT<double> rb = pair_rates<Recon, kArtificial>(b, a, -dx, -dy, gb, kern, 1.0 / kern.value(1e-4), &cb);
+    const PairTermsT<double> ra = pair_rates<Recon, kArtificial>(a, b, dx, dy, ga, kern, 1.0 / kern.value(1e-4), &ca);
+    const PairTermsT<double> rb = pair_rates<Recon, kArtificial>(b, a, -dx, -dy, gb, kern, 1.0 / kern.value(1e-4), &cb);
     // Each side's evaluation is the exact mirror of the other's: opposite tractions, and the
     // velocity each particle sees at the contact is the same from both evaluations.
     ASSERT_EQ(ca.Tx, -cb.Tx) << trial;
@@ -289,13 +289,29 @@ void swap_is_exact(std::uint32_t seed) {
     ASSERT_EQ(ga.nx, -gb.nx);
     ASSERT_EQ(ga.ny, -gb.ny);
     ASSERT_EQ(ga.wd, gb.wd);
-    ASSERT_EQ(ra.ax, (2.0 * b.vol * ga.wd) * ca.Tx) << trial;
-    ASSERT_EQ(rb.ax, (2.0 * a.vol * gb.wd) * -ca.Tx) << trial;
+    ASSERT_EQ(ra.k2, 2.0 * b.vol * ga.wd) << trial;
+    ASSERT_EQ(rb.k2, 2.0 * a.vol * gb.wd) << trial;
+    ASSERT_EQ(ra.ax, ca.Tx) << trial;
+    ASSERT_EQ(rb.ax, -ca.Tx) << trial;
     sliding += kernel_detail::pair_rule(a, b) == 2.0;
   }
   // The frictionless rule (random colour gradients: an interface normal that is not n) is
   // among the cases.
   EXPECT_GT(sliding, 400);
+}
+
+// simd::fma, which the kernels use where the mirror allows it: one rounding on a target with
+// FMA, two on one without, and the same in every backend of a build (the SIMD and scalar
+// passes agree bit for bit). With a = 1 + 2⁻³⁰, b = 1 − 2⁻³⁰: a b − 1 = −2⁻⁶⁰ exactly, which the
+// product rounded first (to 1) loses.
+TEST(PairKernel, FusedMultiplyAddRoundsOnceWhereTheTargetHasIt) {
+  const double a = 1.0 + std::ldexp(1.0, -30), b = 1.0 - std::ldexp(1.0, -30);
+  const double fused = simd::fma(a, b, -1.0);
+  EXPECT_EQ(fused, simd::kFused ? -std::ldexp(1.0, -60) : 0.0);
+  using R = simd::Pack<simd::kWidth>;
+  const R v = simd::fma(R(a), R(b), R(-1.0));
+  for (int l = 0; l < simd::kWidth; ++l) EXPECT_EQ(v.lane(l), fused) << "lane " << l;
+  EXPECT_EQ(simd::fma(simd::Pack<1>(a), simd::Pack<1>(b), simd::Pack<1>(-1.0)).v, fused);
 }
 
 TEST(PairKernel, SwappingTheSidesGivesTheExactNegative) {

@@ -121,10 +121,15 @@ pp_test(rod_half_front SETUP pp_half_front REQUIRES pp_half
         COMMAND ${PV} ${PP}/failure_front.py ${HALF} --out ${HALF}/front.csv)
 
 # (c) the half model against the pair. In the centre-of-mass frame the two are the same
-# discrete problem (mirror symmetry): fronts and probes agree to 1 % over the whole record.
+# discrete problem (mirror symmetry) up to round-off — each particle sums its neighbours in
+# key order, and the pair's keys order them differently from the half model's images — so the
+# probes agree to 1 % until damage reaches them and the fronts within one spacing over the
+# whole record. Failed glass amplifies round-off: at surface_2mm a difference of 4e-5 m/s at
+# 1 µs (D = 1 there) grows to 6 m/s by 5 µs (e-folding ≈ 60 ns) with one build's roundings,
+# and stays below 1e-5 m/s with another's; the record after damage is printed, not checked.
 pp_test(rod_half_matches_pair_com REQUIRES "pp_half_front;pp_pair_com_front"
         COMMAND ${PY} ${HERE}/check_half_matches_pair.py ${PP} ${PAIR_COM} ${HALF}
-                ${PAIR_COM}/front.csv ${HALF}/front.csv --frame-velocity 0 --tolerance 0.01)
+                ${PAIR_COM}/front.csv ${HALF}/front.csv --frame-velocity 0 --tolerance 0.01 --until-damage)
 # Against the lab-frame pair (target at rest; CoM velocity = lab − 250 m/s, position = lab − 250 m/s·t):
 # the front within one spacing at every frame; probe velocities within 1 % until damage starts
 # at the probe (after it, the explicit JH-2 failure is sensitive to the time-step sequence,

@@ -72,7 +72,7 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
       for (int s = 0; s < nl.slots[blk]; ++s, idx += B) {
         const PairParticle<R> b = pair_gather::rows<W>(t, idx, reads);
         const R dx = b.bx + (b.px - a.px), dy = b.by + (b.py - a.py);  // pair_inputs.hpp
-        const R r2 = dx * dx + dy * dy;
+        const R r2 = pair_distance2(dx, dy);
         const auto inside = r2 < support2;
         // Branch-free (which lanes are inside is unpredictable): every lane stores s at its next
         // free entry and advances only if inside; a store that does not advance is overwritten
@@ -85,9 +85,7 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
         const auto use = gradient_partner(a, b) && inside;
         const R r = simd::sqrt(r2);
         const R wr = kern.abs_derivative_over_r(r);
-        R c[K];
-        gradient_terms<F>(a, b, dx, dy, wr, c);
-        for (int k = 0; k < K; ++k) acc[k] = simd::select(use, acc[k] + c[k], acc[k]);
+        add_gradient_terms<F>(a, b, dx, dy, wr, use, acc);
         if constexpr (Colour) {
           const ColourSlots<R> cs = colour_slots(a, b);
           const auto body = cs.body && inside, plane = cs.plane && inside;
@@ -186,7 +184,7 @@ void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, co
     for (int s = 0; s < nl.slots[blk]; ++s, idx += B) {
       PairParticle<R> b = pair_gather::rows<1>(t, idx, reads);
       const R dx = b.bx + (b.px - a.px), dy = b.by + (b.py - a.py);  // pair_inputs.hpp
-      const R r2 = dx * dx + dy * dy;
+      const R r2 = pair_distance2(dx, dy);
       if (!simd::any(r2 < support2)) continue;
       const R r = simd::sqrt(r2);
       if (!simd::any(gradient_partner(a, b))) {
@@ -209,9 +207,7 @@ void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, co
         any = true;
       }
       const R wr = kern.abs_derivative_over_r(r);
-      R c[K];
-      gradient_terms<F>(a, b, dx, dy, wr, c);
-      for (int k = 0; k < K; ++k) acc[k] = acc[k] + c[k];
+      add_gradient_terms<F>(a, b, dx, dy, wr, simd::Mask<1>(true), acc);
     }
     if (!any) continue;
     double m[K];
@@ -256,7 +252,7 @@ void body_colours(PairInputs& t, const NeighbourList& nl, const Kernel& kern) {
     for (int s = 0; s < nl.slots[blk]; ++s, idx += B) {
       const PairParticle<R> b = pair_gather::rows<1>(t, idx, reads);
       const R dx = b.bx + (b.px - a.px), dy = b.by + (b.py - a.py);  // pair_inputs.hpp
-      const R r2 = dx * dx + dy * dy;
+      const R r2 = pair_distance2(dx, dy);
       const double bb = b.body.lane(0);
       if (!(r2.lane(0) < support2) || bb == a.body.lane(0)) continue;
       int k = 0;

@@ -13,6 +13,12 @@
 // difference), the limiters are odd functions and min() is symmetric. So the traction is
 // exactly antisymmetric, T(a, b) = −T(b, a), and the contact velocities agree, bit for bit,
 // without choosing an order (tests/numerics/test_pair_kernel.cpp, the swap test).
+//
+// Fused multiply–adds (simd::fma, one rounding on targets with FMA) only where they keep that
+// mirror: within one side's own terms (a projection, an increment, a traction from σ*, τ*) the
+// mirror flips signs, and fma(−a, b, −c) = −fma(a, b, c) exactly; across the sides only where
+// the fused product is itself symmetric (Z_l Z_r (u_r − u_l) onto the symmetric sum in the
+// Riemann solve). A sum of one product from each side stays two products and one addition.
 #include "shard/interaction/contact_rule.hpp"
 #include "shard/interaction/frictionless_contact.hpp"
 #include "shard/interaction/limiters.hpp"
@@ -60,11 +66,18 @@ struct PairGeometry {
   R r2, r, nx, ny, wd;
 };
 
+/// r² of the pair vector, the same in every pass (the gradient pass's support test decides
+/// which entries the pair pass visits) and even in d.
+template <class R>
+SHARD_INLINE R pair_distance2(R dx, R dy) {
+  return simd::fma(dx, dx, dy * dy);
+}
+
 template <class R>
 SHARD_INLINE PairGeometry<R> pair_geometry(R dx, R dy, const Kernel& k) {
   using simd::sqrt;
   PairGeometry<R> g;
-  g.r2 = dx * dx + dy * dy;
+  g.r2 = pair_distance2(dx, dy);
   g.r = sqrt(g.r2);
   const R inv_r = R(1.0) / g.r;
   g.nx = dx * inv_r;
@@ -102,17 +115,19 @@ SHARD_INLINE PairFrame<R> pair_frame(R nx, R ny) {
 /// σ_xx n_x² + σ_yy n_y² + 2 σ_xy n_x n_y and (σ_yy − σ_xx) n_x n_y + σ_xy (n_x² − n_y²).
 template <class R>
 SHARD_INLINE void normal_shear(R sxx, R syy, R sxy, const PairFrame<R>& f, R& sn, R& tau) {
-  sn = sxx * f.nxx + syy * f.nyy + sxy * f.nxy2;
-  tau = (syy - sxx) * f.nxy + sxy * f.dn;
+  using simd::fma;
+  sn = fma(sxx, f.nxx, fma(syy, f.nyy, sxy * f.nxy2));
+  tau = fma(syy - sxx, f.nxy, sxy * f.dn);
 }
 
 /// Project a particle on the pair frame (method.md §1): u = v·n, w = v·t, σn = n·σ·n,
 /// τ = t·σ·n, t = (−n_y, n_x).
 template <class R>
 SHARD_INLINE ContactStateT<R> project(const PairParticle<R>& p, const PairFrame<R>& f) {
+  using simd::fma;
   ContactStateT<R> c;
-  c.u = p.vx * f.nx + p.vy * f.ny;
-  c.w = p.vy * f.nx - p.vx * f.ny;
+  c.u = fma(p.vx, f.nx, p.vy * f.ny);
+  c.w = fma(p.vy, f.nx, -(p.vx * f.ny));
   normal_shear(p.sxx, p.syy, p.sxy, f, c.sn, c.tau);
   c.Z = p.Z;
   c.Zs = p.Zs;
@@ -128,12 +143,13 @@ SHARD_INLINE ContactStateT<R> project(const PairParticle<R>& p, R nx, R ny) {
 template <class R>
 SHARD_INLINE void increments(const PairParticle<R>& p, R dx, R dy, const PairFrame<R>& f, R out[4]) {
   using G = PairInputs;
-  const R dvx = p.g[G::vxx] * dx + p.g[G::vxy] * dy;  // (∇v) d
-  const R dvy = p.g[G::vyx] * dx + p.g[G::vyy] * dy;
-  out[0] = dvx * f.nx + dvy * f.ny;
-  out[1] = dvy * f.nx - dvx * f.ny;
-  normal_shear(p.g[G::sxx_x] * dx + p.g[G::sxx_y] * dy, p.g[G::syy_x] * dx + p.g[G::syy_y] * dy,
-               p.g[G::sxy_x] * dx + p.g[G::sxy_y] * dy, f, out[2], out[3]);
+  using simd::fma;
+  const R dvx = fma(p.g[G::vxx], dx, p.g[G::vxy] * dy);  // (∇v) d
+  const R dvy = fma(p.g[G::vyx], dx, p.g[G::vyy] * dy);
+  out[0] = fma(dvx, f.nx, dvy * f.ny);
+  out[1] = fma(dvy, f.nx, -(dvx * f.ny));
+  normal_shear(fma(p.g[G::sxx_x], dx, p.g[G::sxx_y] * dy), fma(p.g[G::syy_x], dx, p.g[G::syy_y] * dy),
+               fma(p.g[G::sxy_x], dx, p.g[G::sxy_y] * dy), f, out[2], out[3]);
 }
 
 /// The contact rule of the pair (method.md §5), symmetric in the two sides: the stronger of
@@ -175,11 +191,13 @@ SHARD_INLINE PairContactT<R> contact_pair(const PairParticle<R>& l, const PairPa
     // Strong shock: the pair closes faster than min(c_l, c_r)/3 → first order.
     smooth = !(L.u - Rt.u > min(l.c, r.c) / R(3.0));
     const R du = Rt.u - L.u, dw = Rt.w - L.w, dsn = Rt.sn - L.sn, dtau = Rt.tau - L.tau;
-    const R half(0.5);
-    const R lu = L.u + half * Lim::limit(a[0], du), lw = L.w + half * Lim::limit(a[1], dw);
-    const R lsn = L.sn + half * Lim::limit(a[2], dsn), ltau = L.tau + half * Lim::limit(a[3], dtau);
-    const R ru = Rt.u - half * Lim::limit(b[0], du), rw = Rt.w - half * Lim::limit(b[1], dw);
-    const R rsn = Rt.sn - half * Lim::limit(b[2], dsn), rtau = Rt.tau - half * Lim::limit(b[3], dtau);
+    // ±½ × the limited increment is exact, so fusing it changes no bit and saves a product.
+    using simd::fma;
+    const R half(0.5), mhalf(-0.5);
+    const R lu = fma(half, Lim::limit(a[0], du), L.u), lw = fma(half, Lim::limit(a[1], dw), L.w);
+    const R lsn = fma(half, Lim::limit(a[2], dsn), L.sn), ltau = fma(half, Lim::limit(a[3], dtau), L.tau);
+    const R ru = fma(mhalf, Lim::limit(b[0], du), Rt.u), rw = fma(mhalf, Lim::limit(b[1], dw), Rt.w);
+    const R rsn = fma(mhalf, Lim::limit(b[2], dsn), Rt.sn), rtau = fma(mhalf, Lim::limit(b[3], dtau), Rt.tau);
     L.u = select(smooth, lu, L.u);
     L.w = select(smooth, lw, L.w);
     L.sn = select(smooth, lsn, L.sn);
@@ -211,12 +229,12 @@ SHARD_INLINE PairContactT<R> contact_pair(const PairParticle<R>& l, const PairPa
   }
   const R tx = -ny, ty = nx;
   PairContactT<R> out;
-  out.vlx = u_l * nx + w_l * tx;
-  out.vly = u_l * ny + w_l * ty;
-  out.vrx = u_r * nx + w_r * tx;
-  out.vry = u_r * ny + w_r * ty;
-  out.Tx = sn * nx + tau * tx;
-  out.Ty = sn * ny + tau * ty;
+  out.vlx = simd::fma(u_l, nx, w_l * tx);
+  out.vly = simd::fma(u_l, ny, w_l * ty);
+  out.vrx = simd::fma(u_r, nx, w_r * tx);
+  out.vry = simd::fma(u_r, ny, w_r * ty);
+  out.Tx = simd::fma(sn, nx, tau * tx);
+  out.Ty = simd::fma(sn, ny, tau * ty);
   if (simd::any(sliding)) {  // interfaces and free-slip walls only
     R Nx, Ny;
     frictionless::interface_normal(l.g[G::colour_x], l.g[G::colour_y], r.g[G::colour_x], r.g[G::colour_y], nx,
@@ -255,13 +273,34 @@ SHARD_INLINE PairContactT<R> contact_pair(const PairParticle<R>& l, const PairPa
   return out;
 }
 
-/// Contributions of one pair to one particle's rate sums, without its 1/ρ or ρ factors
-/// (interaction/rates.hpp applies them): ρ-less dρ, acceleration ρ a, contact power ρ T*·v*,
-/// and the contact velocity gradient L (method.md §3).
+/// One particle's rate sums, without its 1/ρ or ρ factors (interaction/rates.hpp applies
+/// them): ρ-less dρ, acceleration ρ a, contact power ρ T*·v*, and the contact velocity
+/// gradient L (method.md §3).
 template <class R>
 struct PairRatesT {
   R drho, ax, ay, power, Lxx, Lxy, Lyx, Lyy;
 };
+
+/// One pair's contribution to those sums: k2 = 2 V_b |W'| times the terms, u_a − u*, T*,
+/// T*·v* and (v* − v_a) ⊗ n; add_pair_rates fuses each product onto its sum.
+template <class R>
+struct PairTermsT {
+  R k2;
+  R drho, ax, ay, power, Lxx, Lxy, Lyx, Lyy;
+};
+
+template <class R, class M>
+SHARD_INLINE void add_pair_rates(PairRatesT<R>& acc, const PairTermsT<R>& c, M use) {
+  using simd::fma, simd::select;
+  acc.drho = select(use, fma(c.k2, c.drho, acc.drho), acc.drho);
+  acc.ax = select(use, fma(c.k2, c.ax, acc.ax), acc.ax);
+  acc.ay = select(use, fma(c.k2, c.ay, acc.ay), acc.ay);
+  acc.power = select(use, fma(c.k2, c.power, acc.power), acc.power);
+  acc.Lxx = select(use, fma(c.k2, c.Lxx, acc.Lxx), acc.Lxx);
+  acc.Lxy = select(use, fma(c.k2, c.Lxy, acc.Lxy), acc.Lxy);
+  acc.Lyx = select(use, fma(c.k2, c.Lyx, acc.Lyx), acc.Lyx);
+  acc.Lyy = select(use, fma(c.k2, c.Lyy, acc.Lyy), acc.Lyy);
+}
 
 /// Everything neighbour b contributes to particle a: the contact of the pair in a's frame
 /// (a left, n from a to b; exactly the mirror of b's evaluation, see the top of the file)
@@ -269,7 +308,7 @@ struct PairRatesT {
 /// on (`kArtificial`), bonded contacts add the Gray–Monaghan traction f⁴ (A_a + A_b)/2 · n,
 /// f = W(r)/W(Δ) (artificial_stress.hpp), `inv_w_dx` = 1/W(Δ).
 template <class Recon, bool kArtificial, class R>
-SHARD_INLINE PairRatesT<R> pair_rates(const PairParticle<R>& a, const PairParticle<R>& b, R dx, R dy,
+SHARD_INLINE PairTermsT<R> pair_rates(const PairParticle<R>& a, const PairParticle<R>& b, R dx, R dy,
                                       const PairGeometry<R>& geo, const Kernel& kernel, R inv_w_dx,
                                       PairContactT<R>* contact_out = nullptr) {
   using simd::select;
@@ -280,21 +319,21 @@ SHARD_INLINE PairRatesT<R> pair_rates(const PairParticle<R>& a, const PairPartic
     const R f4 = R(0.5) * f * f * f * f;
     const R axx = a.axx + b.axx, ayy = a.ayy + b.ayy, axy = a.axy + b.axy;
     const auto bonded = rule == R(0.0);
-    pc.Tx = select(bonded, pc.Tx + f4 * (axx * geo.nx + axy * geo.ny), pc.Tx);
-    pc.Ty = select(bonded, pc.Ty + f4 * (axy * geo.nx + ayy * geo.ny), pc.Ty);
+    pc.Tx = select(bonded, simd::fma(f4, simd::fma(axx, geo.nx, axy * geo.ny), pc.Tx), pc.Tx);
+    pc.Ty = select(bonded, simd::fma(f4, simd::fma(axy, geo.nx, ayy * geo.ny), pc.Ty), pc.Ty);
   }
   if (contact_out) *contact_out = pc;
-  const R k2 = R(2.0) * b.vol * geo.wd;          // 2 V_b |W'|
   const R dvx = pc.vlx - a.vx, dvy = pc.vly - a.vy;  // v* − v_a
-  PairRatesT<R> o;
-  o.drho = -(k2 * (dvx * geo.nx + dvy * geo.ny));  // 2 V |W'| (u_a − u*)
-  o.ax = k2 * pc.Tx;
-  o.ay = k2 * pc.Ty;
-  o.power = k2 * (pc.Tx * pc.vlx + pc.Ty * pc.vly);  // contact power T*·v*
-  o.Lxx = k2 * dvx * geo.nx;
-  o.Lxy = k2 * dvx * geo.ny;
-  o.Lyx = k2 * dvy * geo.nx;
-  o.Lyy = k2 * dvy * geo.ny;
+  PairTermsT<R> o;
+  o.k2 = R(2.0) * b.vol * geo.wd;  // 2 V_b |W'|
+  o.drho = -simd::fma(dvx, geo.nx, dvy * geo.ny);  // u_a − u*
+  o.ax = pc.Tx;
+  o.ay = pc.Ty;
+  o.power = simd::fma(pc.Tx, pc.vlx, pc.Ty * pc.vly);  // contact power T*·v*
+  o.Lxx = dvx * geo.nx;
+  o.Lxy = dvx * geo.ny;
+  o.Lyx = dvy * geo.nx;
+  o.Lyy = dvy * geo.ny;
   return o;
 }
 
@@ -358,23 +397,22 @@ SHARD_INLINE void slip_free_velocity(const PairParticle<R>& a, const PairParticl
   vy = b.vy - s * Ty;
 }
 
-/// Contributions of neighbour b to a's gradient sums (method.md §3): the correction matrix
-/// M_ab = Σ V_b (∇_a W)_a (x_ab)_b and Σ V_b (q_b − q_a) ∇_a W for the first F of
-/// q = v_x, v_y, σ_xx, σ_yy, σ_xy (F = 5 for MUSCL, 2 when only the deviator's velocity
-/// gradient is wanted). (dx, dy) = x_b − x_a.
-template <int F, class R>
-SHARD_INLINE void gradient_terms(const PairParticle<R>& a, const PairParticle<R>& b, R dx, R dy, R wd_over_r,
-                    R out[4 + 2 * F]) {
+/// Adds neighbour b's contributions to a's gradient sums (method.md §3) in the lanes of `use`:
+/// the correction matrix M_ab = Σ V_b (∇_a W)_a (x_ab)_b and Σ V_b (q_b − q_a) ∇_a W for the
+/// first F of q = v_x, v_y, σ_xx, σ_yy, σ_xy (F = 5 for MUSCL, 2 when only the deviator's
+/// velocity gradient is wanted), each term fused onto its sum. (dx, dy) = x_b − x_a.
+template <int F, class R, class M>
+SHARD_INLINE void add_gradient_terms(const PairParticle<R>& a, const PairParticle<R>& b, R dx, R dy, R wd_over_r,
+                                     M use, R acc[4 + 2 * F]) {
+  using simd::fma, simd::select;
   const R Vw = b.vol * wd_over_r;
   const R Vgx = Vw * dx, Vgy = Vw * dy;  // V_b ∇_a W
-  out[0] = Vgx * dx;
-  out[1] = Vgx * dy;
-  out[2] = Vgy * dx;
-  out[3] = Vgy * dy;
   const R dq[5] = {b.vx - a.vx, b.vy - a.vy, b.sxx - a.sxx, b.syy - a.syy, b.sxy - a.sxy};
+  const R d[2] = {dx, dy};
+  for (int k = 0; k < 4; ++k) acc[k] = select(use, fma(k < 2 ? Vgx : Vgy, d[k % 2], acc[k]), acc[k]);
   for (int f = 0; f < F; ++f) {
-    out[4 + 2 * f] = dq[f] * Vgx;
-    out[5 + 2 * f] = dq[f] * Vgy;
+    acc[4 + 2 * f] = select(use, fma(dq[f], Vgx, acc[4 + 2 * f]), acc[4 + 2 * f]);
+    acc[5 + 2 * f] = select(use, fma(dq[f], Vgy, acc[5 + 2 * f]), acc[5 + 2 * f]);
   }
 }
 

@@ -96,15 +96,7 @@ void pair_pass(const ParticleStore& s, const PairInputs& t, const NeighbourView&
             pair_gather::take_body_colours<W>(t, ia, idx, cross, ap, b);
           }
         }
-        const PairRatesT<R> c = pair_rates<Recon, kArtificial>(ap, b, dx, dy, geo, kern, R(inv_w_dx));
-        acc.drho = simd::select(use, acc.drho + c.drho, acc.drho);
-        acc.ax = simd::select(use, acc.ax + c.ax, acc.ax);
-        acc.ay = simd::select(use, acc.ay + c.ay, acc.ay);
-        acc.power = simd::select(use, acc.power + c.power, acc.power);
-        acc.Lxx = simd::select(use, acc.Lxx + c.Lxx, acc.Lxx);
-        acc.Lxy = simd::select(use, acc.Lxy + c.Lxy, acc.Lxy);
-        acc.Lyx = simd::select(use, acc.Lyx + c.Lyx, acc.Lyx);
-        acc.Lyy = simd::select(use, acc.Lyy + c.Lyy, acc.Lyy);
+        add_pair_rates(acc, pair_rates<Recon, kArtificial>(ap, b, dx, dy, geo, kern, R(inv_w_dx)), use);
       }
       // The ρ factors of method.md §3: dρ = ρ Σ, a = Σ/ρ, power = Σ/ρ.
       for (int l = 0; l < W && i0 + static_cast<std::size_t>(l) < no; ++l) {

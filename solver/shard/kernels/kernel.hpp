@@ -33,7 +33,7 @@ class Kernel {
     const R q = r * R(inv_h_);
     if (kind_ == KernelKind::wendland_c2) {
       // W = 7/(4π h²) (1 − q/2)⁴ (1 + 2q)
-      const R a = R(1.0) - R(0.5) * q;
+      const R a = simd::fma(R(-0.5), q, R(1.0));
       return select(q < R(2.0), R(norm_) * a * a * a * a * (R(1.0) + R(2.0) * q), R(0.0));
     }
     // Cubic spline (Monaghan & Lattanzio 1985), 2D normalisation 10/(7π h²).
@@ -50,7 +50,7 @@ class Kernel {
     const R q = r * R(inv_h_);
     if (kind_ == KernelKind::wendland_c2) {
       // d/dq[(1 − q/2)⁴(1 + 2q)] = −5 q (1 − q/2)³
-      const R a = R(1.0) - R(0.5) * q;
+      const R a = simd::fma(R(-0.5), q, R(1.0));
       return select(q < R(2.0), R(dnorm_) * R(5.0) * q * a * a * a, R(0.0));
     }
     const R b = R(2.0) - q;
@@ -65,7 +65,7 @@ class Kernel {
   SHARD_INLINE R abs_derivative_over_r(R r) const {
     if (kind_ == KernelKind::wendland_c2) {
       const R q = r * R(inv_h_);
-      const R a = R(1.0) - R(0.5) * q;
+      const R a = simd::fma(R(-0.5), q, R(1.0));
       return select(q < R(2.0), R(5.0 * dnorm_ * inv_h_) * a * a * a, R(0.0));
     }
     return abs_derivative(r) / r;

@@ -23,12 +23,13 @@ struct AcousticRiemann {
     // stress difference (pair_kernel.hpp, one orientation for every pair).
     const R inv_z = R(1.0) / (l.Z + r.Z);
     s.u = (l.Z * l.u + r.Z * r.u + (r.sn - l.sn)) * inv_z;
-    s.sn = (r.Z * l.sn + l.Z * r.sn + l.Z * r.Z * (r.u - l.u)) * inv_z;
+    // Z_l Z_r (u_r − u_l) is symmetric itself, so it may be fused onto the symmetric sum.
+    s.sn = simd::fma(l.Z * r.Z, r.u - l.u, r.Z * l.sn + l.Z * r.sn) * inv_z;
     const R zs = l.Zs + r.Zs;
     const auto shear = zs > R(0.0);
     const R inv_zs = R(1.0) / select(shear, zs, R(1.0));
     s.w = select(shear, (l.Zs * l.w + r.Zs * r.w + (r.tau - l.tau)) * inv_zs, R(0.5) * (l.w + r.w));
-    s.tau = select(shear, (r.Zs * l.tau + l.Zs * r.tau + l.Zs * r.Zs * (r.w - l.w)) * inv_zs, R(0.0));
+    s.tau = select(shear, simd::fma(l.Zs * r.Zs, r.w - l.w, r.Zs * l.tau + l.Zs * r.tau) * inv_zs, R(0.0));
     return s;
   }
 

@@ -3,9 +3,12 @@
 // kernel source (written for a number type R) runs on scalars (R = Pack<1>, the reference)
 // and on SIMD lanes (R = Pack<kWidth>).
 //
-// Every operation has the same IEEE semantics in every backend (no fused multiply–add; the
-// project compiles with -ffp-contract=off), so a lane of a vector evaluation gives the same
-// bits as the scalar evaluation of the same inputs. min/max follow the x86 rule
+// Every operation has the same IEEE semantics in every backend, so a lane of a vector
+// evaluation gives the same bits as the scalar evaluation of the same inputs. The project
+// compiles with -ffp-contract=off: a * b + c is two roundings everywhere, and a fused
+// multiply–add is only where a kernel writes fma(a, b, c) — one rounding on targets with FMA
+// (kFused; every backend of such a build, the scalar one included), two without (the portable
+// build), so both passes of one build agree bit for bit either way. min/max follow the x86 rule
 // min(a, b) = a < b ? a : b in all backends, the scalar one included.
 //
 // Backends, chosen by the compiler's target: AVX-512F (W = 8), AVX2 (W = 4), SSE2 (W = 2,
@@ -39,6 +42,13 @@ SHARD_INLINE double min(double a, double b) { return a < b ? a : b; }
 SHARD_INLINE double max(double a, double b) { return a > b ? a : b; }
 SHARD_INLINE double abs(double a) { return std::fabs(a); }
 SHARD_INLINE double sqrt(double a) { return std::sqrt(a); }
+#if defined(__FMA__)
+inline constexpr bool kFused = true;
+SHARD_INLINE double fma(double a, double b, double c) { return __builtin_fma(a, b, c); }
+#else
+inline constexpr bool kFused = false;
+SHARD_INLINE double fma(double a, double b, double c) { return a * b + c; }
+#endif
 SHARD_INLINE double copysign(double mag, double sgn) { return std::copysign(mag, sgn); }
 
 // ---------------------------------------------------------------------------------------
@@ -94,6 +104,7 @@ SHARD_INLINE Pack<1> min(Pack<1> a, Pack<1> b) { return a.v < b.v ? a : b; }
 SHARD_INLINE Pack<1> max(Pack<1> a, Pack<1> b) { return a.v > b.v ? a : b; }
 SHARD_INLINE Pack<1> abs(Pack<1> a) { return Pack<1>(std::fabs(a.v)); }
 SHARD_INLINE Pack<1> sqrt(Pack<1> a) { return Pack<1>(std::sqrt(a.v)); }
+SHARD_INLINE Pack<1> fma(Pack<1> a, Pack<1> b, Pack<1> c) { return Pack<1>(fma(a.v, b.v, c.v)); }
 SHARD_INLINE Pack<1> copysign(Pack<1> mag, Pack<1> sgn) { return Pack<1>(std::copysign(mag.v, sgn.v)); }
 
 /// Transposed load: out[f] lane l = row[l][f] for f < 8 — eight consecutive doubles of each of
@@ -173,6 +184,7 @@ SHARD_INLINE Pack<8> abs(Pack<8> a) {
   return Pack<8>(_mm512_castsi512_pd(_mm512_and_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MAX))));
 }
 SHARD_INLINE Pack<8> sqrt(Pack<8> a) { return Pack<8>(_mm512_maskz_sqrt_pd(0xFF, a.v)); }
+SHARD_INLINE Pack<8> fma(Pack<8> a, Pack<8> b, Pack<8> c) { return Pack<8>(_mm512_fmadd_pd(a.v, b.v, c.v)); }
 SHARD_INLINE Pack<8> copysign(Pack<8> mag, Pack<8> sgn) {
   const __m512i s = _mm512_set1_epi64(INT64_MIN);
   const __m512i m = _mm512_set1_epi64(INT64_MAX);
@@ -266,6 +278,11 @@ SHARD_INLINE Pack<4> min(Pack<4> a, Pack<4> b) { return select(a < b, a, b); }
 SHARD_INLINE Pack<4> max(Pack<4> a, Pack<4> b) { return select(a > b, a, b); }
 SHARD_INLINE Pack<4> abs(Pack<4> a) { return Pack<4>(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
 SHARD_INLINE Pack<4> sqrt(Pack<4> a) { return Pack<4>(_mm256_sqrt_pd(a.v)); }
+#if defined(__FMA__)
+SHARD_INLINE Pack<4> fma(Pack<4> a, Pack<4> b, Pack<4> c) { return Pack<4>(_mm256_fmadd_pd(a.v, b.v, c.v)); }
+#else
+SHARD_INLINE Pack<4> fma(Pack<4> a, Pack<4> b, Pack<4> c) { return a * b + c; }
+#endif
 SHARD_INLINE Pack<4> copysign(Pack<4> mag, Pack<4> sgn) {
   const __m256d s = _mm256_set1_pd(-0.0);
   return Pack<4>(_mm256_or_pd(_mm256_andnot_pd(s, mag.v), _mm256_and_pd(s, sgn.v)));
@@ -346,6 +363,11 @@ SHARD_INLINE Pack<2> min(Pack<2> a, Pack<2> b) { return select(a < b, a, b); }
 SHARD_INLINE Pack<2> max(Pack<2> a, Pack<2> b) { return select(a > b, a, b); }
 SHARD_INLINE Pack<2> abs(Pack<2> a) { return Pack<2>(_mm_andnot_pd(_mm_set1_pd(-0.0), a.v)); }
 SHARD_INLINE Pack<2> sqrt(Pack<2> a) { return Pack<2>(_mm_sqrt_pd(a.v)); }
+#if defined(__FMA__)
+SHARD_INLINE Pack<2> fma(Pack<2> a, Pack<2> b, Pack<2> c) { return Pack<2>(_mm_fmadd_pd(a.v, b.v, c.v)); }
+#else
+SHARD_INLINE Pack<2> fma(Pack<2> a, Pack<2> b, Pack<2> c) { return a * b + c; }
+#endif
 SHARD_INLINE Pack<2> copysign(Pack<2> mag, Pack<2> sgn) {
   const __m128d s = _mm_set1_pd(-0.0);
   return Pack<2>(_mm_or_pd(_mm_andnot_pd(s, mag.v), _mm_and_pd(s, sgn.v)));
@@ -422,6 +444,7 @@ SHARD_INLINE Pack<2> min(Pack<2> a, Pack<2> b) { return select(a < b, a, b); }
 SHARD_INLINE Pack<2> max(Pack<2> a, Pack<2> b) { return select(a > b, a, b); }
 SHARD_INLINE Pack<2> abs(Pack<2> a) { return Pack<2>(std::fabs(a.v[0]), std::fabs(a.v[1])); }
 SHARD_INLINE Pack<2> sqrt(Pack<2> a) { return Pack<2>(std::sqrt(a.v[0]), std::sqrt(a.v[1])); }
+SHARD_INLINE Pack<2> fma(Pack<2> a, Pack<2> b, Pack<2> c) { return Pack<2>(fma(a.v[0], b.v[0], c.v[0]), fma(a.v[1], b.v[1], c.v[1])); }
 SHARD_INLINE Pack<2> copysign(Pack<2> m, Pack<2> s) {
   return Pack<2>(std::copysign(m.v[0], s.v[0]), std::copysign(m.v[1], s.v[1]));
 }
