@@ -7,6 +7,8 @@
 #include <limits>
 #include <utility>
 
+#include "shard/simd/pack.hpp"
+
 namespace shard {
 
 std::size_t NeighbourList::entries() const {
@@ -66,24 +68,46 @@ Grid bin(const double* x, const double* y, std::size_t n, double cutoff, Neighbo
   for (std::size_t k = 0; k < n; ++k)
     w.members[static_cast<std::size_t>(w.fill[static_cast<std::size_t>(w.cell_of[k])]++)] =
         static_cast<std::int32_t>(k);
+  resize_with_headroom(w.mx, n);
+  resize_with_headroom(w.my, n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto k = static_cast<std::size_t>(w.members[q]);
+    w.mx[q] = x[k];
+    w.my[q] = y[k];
+  }
   return g;
 }
 
-/// Call f(row) for every row within `cutoff` of owned row i (not i itself).
+/// Call f(row) for every row within `cutoff` of owned row i (not i itself), in cell order.
+/// The three cells of one grid column are consecutive in the binned order, so each column is
+/// one contiguous run of positions, tested a SIMD pack at a time (the same arithmetic as the
+/// scalar test: the same lists).
 template <class F>
 void for_each_near(const Grid& g, const NeighbourWorkspace& w, const double* x, const double* y,
                    std::size_t i, double rc2, F&& f) {
+  using R = simd::Pack<simd::kWidth>;
+  constexpr int W = simd::kWidth;
   const std::int64_t cx = g.cx(x[i]), cy = g.cy(y[i]);
-  for (std::int64_t ox = std::max<std::int64_t>(cx - 1, 0); ox <= std::min(cx + 1, g.nx - 1); ++ox)
-    for (std::int64_t oy = std::max<std::int64_t>(cy - 1, 0); oy <= std::min(cy + 1, g.ny - 1); ++oy) {
-      const auto c = static_cast<std::size_t>(ox * g.ny + oy);
-      for (std::int32_t q = w.start[c]; q < w.start[c + 1]; ++q) {
-        const auto j = static_cast<std::size_t>(w.members[static_cast<std::size_t>(q)]);
-        if (j == i) continue;
-        const double dx = x[j] - x[i], dy = y[j] - y[i];
-        if (dx * dx + dy * dy < rc2) f(static_cast<std::int32_t>(j));
-      }
+  const double xi = x[i], yi = y[i];
+  const R Xi(xi), Yi(yi), Rc2(rc2);
+  const std::int64_t oy0 = std::max<std::int64_t>(cy - 1, 0), oy1 = std::min(cy + 1, g.ny - 1);
+  auto take = [&](std::int32_t q) {
+    const auto j = static_cast<std::size_t>(w.members[static_cast<std::size_t>(q)]);
+    if (j != i) f(static_cast<std::int32_t>(j));
+  };
+  for (std::int64_t ox = std::max<std::int64_t>(cx - 1, 0); ox <= std::min(cx + 1, g.nx - 1); ++ox) {
+    std::int32_t q = w.start[static_cast<std::size_t>(ox * g.ny + oy0)];
+    const std::int32_t end = w.start[static_cast<std::size_t>(ox * g.ny + oy1) + 1];
+    for (; q + W <= end; q += W) {
+      const R dx = R::load(&w.mx[static_cast<std::size_t>(q)]) - Xi;
+      const R dy = R::load(&w.my[static_cast<std::size_t>(q)]) - Yi;
+      for (int bits = (dx * dx + dy * dy < Rc2).bits(); bits; bits &= bits - 1) take(q + __builtin_ctz(bits));
     }
+    for (; q < end; ++q) {
+      const double dx = w.mx[static_cast<std::size_t>(q)] - xi, dy = w.my[static_cast<std::size_t>(q)] - yi;
+      if (dx * dx + dy * dy < rc2) take(q);
+    }
+  }
 }
 
 }  // namespace
@@ -120,7 +144,12 @@ void build_neighbour_list(const double* x, const double* y, const std::int64_t* 
     out.slots[b] = m;
     out.offset[b + 1] = out.offset[b] + static_cast<std::size_t>(m) * B;
   }
-  assign_with_headroom(out.index, out.offset[nb], sentinel);
+  // Every entry is written below (each lane its neighbours, then the sentinel to its block's
+  // slot count; the lanes past n_owned here): no fill of the whole list first.
+  resize_with_headroom(out.index, out.offset[nb]);
+  for (std::size_t i = n_owned; i < nb * B; ++i)
+    for (std::int32_t s = 0; s < out.slots[nb - 1]; ++s)
+      out.index[out.offset[nb - 1] + static_cast<std::size_t>(s) * B + i % B] = sentinel;
 
   // Pass 2: each particle's neighbours sorted by key into its lane.
 #pragma omp parallel
@@ -137,6 +166,8 @@ void build_neighbour_list(const double* x, const double* y, const std::int64_t* 
         out.index[out.offset[b] + s * B + lane] = near[s].second;
         if (near[s].first < key[i]) ++low;
       }
+      for (auto s = near.size(); s < static_cast<std::size_t>(out.slots[b]); ++s)
+        out.index[out.offset[b] + s * B + lane] = sentinel;
       out.lower[i] = static_cast<double>(low);
     }
   }

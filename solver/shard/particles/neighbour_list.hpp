@@ -83,6 +83,7 @@ inline NeighbourView view(const NeighbourList& l, const ActiveNeighbours& a) {
 /// Scratch of the build, kept between builds so a rebuild allocates nothing.
 struct NeighbourWorkspace {
   std::vector<std::int32_t> cell_of, start, members, fill;
+  std::vector<double> mx, my;  // the members' positions in cell order (contiguous per column)
 };
 
 /// Build the lists of owned rows [0, n_owned) against all rows [0, n_rows) closer than
