@@ -276,17 +276,6 @@ void body_colours(PairInputs& t, const NeighbourList& nl, const Kernel& kern) {
 
 // Whether any pair can be a sliding contact: rows of more than one body (halo rows and
 // images included), or an image across a free-slip, tension-free plane.
-bool has_sliding_rows(const PairInputs& t) {
-  if (t.n_rows == 0) return false;
-  const double body0 = t.rows[0].body;
-  for (std::size_t k = 0; k < t.n_rows; ++k) {
-    const double f = t.rows[k].flags;
-    const double rule = f >= 4.0 ? f - 4.0 : f;
-    if (t.rows[k].body != body0 || rule == static_cast<double>(ContactRule::sliding)) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 bool InteractionDriver::needs_gradients(bool has_deviator) const {
@@ -308,7 +297,7 @@ bool InteractionDriver::partner_gradients(PairInputs& t, const NeighbourList& nl
 }
 
 void InteractionDriver::gradients(PairInputs& t, const NeighbourList& nl, ActiveNeighbours& act) const {
-  t.colour = has_sliding_rows(t);
+  t.colour = t.sliding_rows;
   if (needs_stress_gradients())
     gradient_pass_colour<5>(t, nl, kernel_, width_, act);
   else

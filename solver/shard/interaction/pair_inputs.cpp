@@ -82,6 +82,17 @@ void pack_local_rows(const ParticleStore& s, Geometry g, std::int64_t key_stride
   }
 }
 
+bool has_sliding_rows(const PairInputs& t) {
+  if (t.n_rows == 0) return false;
+  const double body0 = t.rows[0].body;
+  for (std::size_t k = 0; k < t.n_rows; ++k) {
+    const double f = t.rows[k].flags;
+    const double rule = f >= 4.0 ? f - 4.0 : f;
+    if (t.rows[k].body != body0 || rule == static_cast<double>(ContactRule::sliding)) return true;
+  }
+  return false;
+}
+
 void pack_artificial_stress(double epsilon, PairInputs& t) {
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < t.n_rows; ++k) {

@@ -71,6 +71,10 @@ struct PairInputs {
   /// The rows' colour gradients are set (a gradient pass ran on a scene with sliding
   /// contacts): the pair pass reads them. Otherwise sliding contacts use the pair direction.
   bool colour = false;
+  /// Some row belongs to another body than row 0, or is an image across a free-slip plane:
+  /// the gradient pass forms the colour gradients. Set at each neighbour rebuild
+  /// (has_sliding_rows), as the rows' bodies and planes hold until the next.
+  bool sliding_rows = false;
 
   std::vector<PairRow> rows;
   std::vector<unsigned char> grad_valid;  // owned rows: the correction matrix was invertible
@@ -106,6 +110,10 @@ struct PairInputs {
 /// Fill the local rows [0, n_local) from the store's rows (owned and halo, store index =
 /// row index): the halo fields of the registry (field_registry.hpp). Keys are id · stride.
 void pack_local_rows(const ParticleStore& s, Geometry g, std::int64_t key_stride, PairInputs& t);
+
+/// Whether any row [0, n_rows) is of another body than row 0 or an image across a free-slip
+/// plane (a sliding contact is possible).
+bool has_sliding_rows(const PairInputs& t);
 
 /// Gray–Monaghan artificial stress of every row (rows [0, n_rows)), when ε > 0.
 void pack_artificial_stress(double epsilon, PairInputs& t);

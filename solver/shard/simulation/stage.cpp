@@ -27,6 +27,7 @@ void RateStage::rebuild(const ParticleStore& s, double time, double cutoff) {
   pack_local_rows(s, driver_.options().geometry, images_.key_stride(), inputs_);
   images_.select(inputs_, time, cutoff);
   pack(s, time);
+  inputs_.sliding_rows = has_sliding_rows(inputs_);
   const std::size_t n = inputs_.n_rows;
   resize_with_headroom(xs_, n);
   resize_with_headroom(ys_, n);
