@@ -85,7 +85,8 @@ void pack_local_rows(const ParticleStore& s, Geometry g, std::int64_t key_stride
 bool has_sliding_rows(const PairInputs& t) {
   if (t.n_rows == 0) return false;
   const double body0 = t.rows[0].body;
-  for (std::size_t k = 0; k < t.n_rows; ++k) {
+  // From the end: the images and the last body's rows, where a scene that has them shows it.
+  for (std::size_t k = t.n_rows; k-- > 0;) {
     const double f = t.rows[k].flags;
     const double rule = f >= 4.0 ? f - 4.0 : f;
     if (t.rows[k].body != body0 || rule == static_cast<double>(ContactRule::sliding)) return true;

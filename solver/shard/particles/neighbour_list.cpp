@@ -40,6 +40,7 @@ struct Grid {
 Grid bin(const double* x, const double* y, std::size_t n, double cutoff, NeighbourWorkspace& w) {
   Grid g;
   double xmin = std::numeric_limits<double>::max(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax)
   for (std::size_t k = 0; k < n; ++k) {
     xmin = std::min(xmin, x[k]);
     xmax = std::max(xmax, x[k]);
@@ -58,10 +59,9 @@ Grid bin(const double* x, const double* y, std::size_t n, double cutoff, Neighbo
   const auto ncell = static_cast<std::size_t>(g.nx * g.ny);
   resize_with_headroom(w.cell_of, n);
   assign_with_headroom(w.start, ncell + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    w.cell_of[k] = static_cast<std::int32_t>(g.cx(x[k]) * g.ny + g.cy(y[k]));
-    ++w.start[static_cast<std::size_t>(w.cell_of[k]) + 1];
-  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) w.cell_of[k] = static_cast<std::int32_t>(g.cx(x[k]) * g.ny + g.cy(y[k]));
+  for (std::size_t k = 0; k < n; ++k) ++w.start[static_cast<std::size_t>(w.cell_of[k]) + 1];
   for (std::size_t c = 0; c < ncell; ++c) w.start[c + 1] += w.start[c];
   resize_with_headroom(w.members, n);
   w.fill.assign(w.start.begin(), w.start.end() - 1);
@@ -70,6 +70,7 @@ Grid bin(const double* x, const double* y, std::size_t n, double cutoff, Neighbo
         static_cast<std::int32_t>(k);
   resize_with_headroom(w.mx, n);
   resize_with_headroom(w.my, n);
+#pragma omp parallel for schedule(static)
   for (std::size_t q = 0; q < n; ++q) {
     const auto k = static_cast<std::size_t>(w.members[q]);
     w.mx[q] = x[k];

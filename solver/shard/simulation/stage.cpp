@@ -32,6 +32,7 @@ void RateStage::rebuild(const ParticleStore& s, double time, double cutoff) {
   resize_with_headroom(xs_, n);
   resize_with_headroom(ys_, n);
   resize_with_headroom(keys_, n);
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     xs_[k] = inputs_.x(k);
     ys_[k] = inputs_.y(k);
