@@ -274,8 +274,6 @@ void body_colours(PairInputs& t, const NeighbourList& nl, const Kernel& kern) {
   }
 }
 
-// Whether any pair can be a sliding contact: rows of more than one body (halo rows and
-// images included), or an image across a free-slip, tension-free plane.
 }  // namespace
 
 bool InteractionDriver::needs_gradients(bool has_deviator) const {

@@ -3,6 +3,7 @@
 #include "shard/core/headroom.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -102,7 +103,8 @@ void for_each_near(const Grid& g, const NeighbourWorkspace& w, const double* x, 
     for (; q + W <= end; q += W) {
       const R dx = R::load(&w.mx[static_cast<std::size_t>(q)]) - Xi;
       const R dy = R::load(&w.my[static_cast<std::size_t>(q)]) - Yi;
-      for (int bits = (dx * dx + dy * dy < Rc2).bits(); bits; bits &= bits - 1) take(q + __builtin_ctz(bits));
+      for (auto bits = static_cast<unsigned>((dx * dx + dy * dy < Rc2).bits()); bits; bits &= bits - 1)
+        take(q + std::countr_zero(bits));
     }
     for (; q < end; ++q) {
       const double dx = w.mx[static_cast<std::size_t>(q)] - xi, dy = w.my[static_cast<std::size_t>(q)] - yi;
