@@ -80,37 +80,53 @@ Grid bin(const double* x, const double* y, std::size_t n, double cutoff, Neighbo
   return g;
 }
 
-/// Call f(row) for every row within `cutoff` of owned row i (not i itself), in cell order.
-/// The three cells of one grid column are consecutive in the binned order, so each column is
-/// one contiguous run of positions, tested a SIMD pack at a time (the same arithmetic as the
-/// scalar test: the same lists).
+/// Call f(q, bits) for the binned rows within `cutoff` of row i (i itself included): bit l of
+/// `bits` set for binned row q + l. The three cells of one grid column are consecutive in the
+/// binned order, so each column is one contiguous run of positions, tested a SIMD pack at a
+/// time (the same arithmetic as a scalar test: the same lists).
 template <class F>
-void for_each_near(const Grid& g, const NeighbourWorkspace& w, const double* x, const double* y,
-                   std::size_t i, double rc2, F&& f) {
+void scan_near(const Grid& g, const NeighbourWorkspace& w, const double* x, const double* y,
+               std::size_t i, double rc2, F&& f) {
   using R = simd::Pack<simd::kWidth>;
   constexpr int W = simd::kWidth;
   const std::int64_t cx = g.cx(x[i]), cy = g.cy(y[i]);
   const double xi = x[i], yi = y[i];
   const R Xi(xi), Yi(yi), Rc2(rc2);
   const std::int64_t oy0 = std::max<std::int64_t>(cy - 1, 0), oy1 = std::min(cy + 1, g.ny - 1);
-  auto take = [&](std::int32_t q) {
-    const auto j = static_cast<std::size_t>(w.members[static_cast<std::size_t>(q)]);
-    if (j != i) f(static_cast<std::int32_t>(j));
-  };
   for (std::int64_t ox = std::max<std::int64_t>(cx - 1, 0); ox <= std::min(cx + 1, g.nx - 1); ++ox) {
     std::int32_t q = w.start[static_cast<std::size_t>(ox * g.ny + oy0)];
     const std::int32_t end = w.start[static_cast<std::size_t>(ox * g.ny + oy1) + 1];
     for (; q + W <= end; q += W) {
       const R dx = R::load(&w.mx[static_cast<std::size_t>(q)]) - Xi;
       const R dy = R::load(&w.my[static_cast<std::size_t>(q)]) - Yi;
-      for (auto bits = static_cast<unsigned>((dx * dx + dy * dy < Rc2).bits()); bits; bits &= bits - 1)
-        take(q + std::countr_zero(bits));
+      if (const auto bits = static_cast<unsigned>((dx * dx + dy * dy < Rc2).bits())) f(q, bits);
     }
     for (; q < end; ++q) {
       const double dx = w.mx[static_cast<std::size_t>(q)] - xi, dy = w.my[static_cast<std::size_t>(q)] - yi;
-      if (dx * dx + dy * dy < rc2) take(q);
+      if (dx * dx + dy * dy < rc2) f(q, 1u);
     }
   }
+}
+
+/// Call f(row) for every row within `cutoff` of owned row i (not i itself), in cell order.
+template <class F>
+void for_each_near(const Grid& g, const NeighbourWorkspace& w, const double* x, const double* y,
+                   std::size_t i, double rc2, F&& f) {
+  scan_near(g, w, x, y, i, rc2, [&](std::int32_t q, unsigned bits) {
+    for (; bits; bits &= bits - 1) {
+      const auto j = static_cast<std::size_t>(w.members[static_cast<std::size_t>(q + std::countr_zero(bits))]);
+      if (j != i) f(static_cast<std::int32_t>(j));
+    }
+  });
+}
+
+/// The number of rows within `cutoff` of owned row i, not i itself (which the scan counts once:
+/// it is in its own column's run, at distance 0).
+std::int32_t count_near(const Grid& g, const NeighbourWorkspace& w, const double* x, const double* y,
+                        std::size_t i, double rc2) {
+  std::int32_t c = 0;
+  scan_near(g, w, x, y, i, rc2, [&](std::int32_t, unsigned bits) { c += std::popcount(bits); });
+  return c - 1;
 }
 
 }  // namespace
@@ -137,9 +153,7 @@ void build_neighbour_list(const double* x, const double* y, const std::int64_t* 
   // Pass 1: counts, then each block's slot count and offset.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n_owned; ++i) {
-    std::int32_t c = 0;
-    for_each_near(g, work, x, y, i, rc2, [&](std::int32_t) { ++c; });
-    out.count[i] = c;
+    out.count[i] = count_near(g, work, x, y, i, rc2);
   }
   for (std::size_t b = 0; b < nb; ++b) {
     std::int32_t m = 0;
