@@ -1,4 +1,4 @@
-"""The speed–accuracy study of issue 7: run a grid of numerical choices, measure cost and error.
+"""The speed–accuracy study (docs/speed-accuracy.md): run a grid of numerical choices, measure cost and error.
 
     /usr/bin/python3 postprocess/run_speed_accuracy.py [--grid quick|full]
         [--scenes glass,glass_regularised,bc4] [--rate-limit 0.5]

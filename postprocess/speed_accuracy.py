@@ -1,4 +1,4 @@
-"""The speed–accuracy study's figure and advice: error against cost, Pareto front marked (issue 7).
+"""The speed–accuracy study's figure and advice: error against cost, Pareto front marked.
 
     /usr/bin/python3 postprocess/speed_accuracy.py [CSV] [--out FILE.png]
         [--cost wall_seconds|particle_steps] [--advice SCENE=TARGET ...]

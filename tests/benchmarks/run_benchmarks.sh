@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The benchmark matrix of issue 7 (README "Performance"): bench_scenes on
+# The benchmark matrix (README "Performance", docs/performance.md): bench_scenes on
 #   glass    cases/glass_rod_pair.toml (Δ = 0.1 mm, 100 000 particles, JH-2, MUSCL)
 #   bc4      cases/bc4.toml (Δ = 10 µm, 20 000 particles)
 #   elastic  the elastic collision at N = 1e4, 3e4, 1e5, 3e5, 1e6

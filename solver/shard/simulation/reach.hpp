@@ -1,7 +1,7 @@
 #pragma once
 // The reach of a scene: where an owned particle may legitimately be. A particle outside it
 // has left every body's reach — it no longer interacts with anything that could bring it
-// back — and that is a numerical failure (exit 3, issue 6), diagnosed by the same health
+// back — and that is a numerical failure (exit 3), diagnosed by the same health
 // check as NaN/Inf and ρ ≤ 0 (simulation.cpp).
 //
 // Two conditions, both O(1) per particle:
