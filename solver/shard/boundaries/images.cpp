@@ -135,7 +135,7 @@ void Images::fill(PairInputs& t, double time) const {
     img.sxy = Sg(0, 1);
     img.Z = src.Z;
     img.Zs = src.Zs;
-    img.c = src.c;
+    img.c3 = src.c3;
     img.vol = src.vol;
     img.body = src.body;
     img.flags = row_flags(m.rule, src.flags >= 4.0);

@@ -11,8 +11,8 @@ struct Minmod {
   // common sign), else 0.
   template <class R>
   SHARD_INLINE static R limit(R a, R b) {
-    using simd::abs, simd::select;
-    return select(a * b > R(0.0), select(abs(a) < abs(b), a, b), R(0.0));
+    using simd::min_abs, simd::select;
+    return select(a * b > R(0.0), min_abs(a, b), R(0.0));
   }
 };
 

@@ -36,7 +36,7 @@ SHARD_INLINE PairParticle<simd::Pack<W>> rows(const PairInputs& t, const std::in
   p.px = b[0], p.py = b[1], p.bx = b[2], p.by = b[3], p.vx = b[4], p.vy = b[5], p.sxx = b[6], p.syy = b[7];
   for (int l = 0; l < W; ++l) row[l] += 8;
   simd::load_transposed(row, b);  // block 1
-  p.sxy = b[0], p.Z = b[1], p.Zs = b[2], p.c = b[3], p.vol = b[4], p.body = b[5], p.flags = b[6];
+  p.sxy = b[0], p.Z = b[1], p.Zs = b[2], p.c3 = b[3], p.vol = b[4], p.body = b[5], p.flags = b[6];
   if (r.gradients) {
     for (int l = 0; l < W; ++l) row[l] += 8;
     simd::load_transposed(row, b);  // block 2: g[0..8)

@@ -28,7 +28,8 @@ void PairInputs::resize(std::size_t no, std::size_t nl, std::size_t nr) {
     PairRow& r = rows[k];
     r = PairRow{};
     r.px = r.py = 1e30;
-    r.Z = r.Zs = r.c = 1.0;
+    r.Z = r.Zs = 1.0;
+    r.c3 = 1.0 / 3.0;
     r.body = -1.0;
     r.key = -1.0;
     source[k] = static_cast<std::int32_t>(k);
@@ -72,7 +73,7 @@ void pack_local_rows(const ParticleStore& s, Geometry g, std::int64_t key_stride
     const double rho = s.rho[k];
     r.Z = rho * s.cL[k];
     r.Zs = rho * s.cS[k];
-    r.c = s.cL[k];
+    r.c3 = s.cL[k] / 3.0;
     r.vol = rz ? s.mass[k] * inv2pi / (std::fabs(s.y[k]) * rho) : s.mass[k] / rho;
     r.body = static_cast<double>(s.body[k]);
     r.flags = row_flags(ContactRule::bonded, s.has_damage && s.D[k] >= 1.0);

@@ -43,7 +43,7 @@ struct alignas(64) PairRow {
   double sxx, syy;  // in-plane Cauchy stress −P I + S ...
   // block 1
   double sxy;
-  double Z, Zs, c;  // ρ c_L, ρ c_S, c_L
+  double Z, Zs, c3; // ρ c_L, ρ c_S, c_L/3 (the strong-shock test's speed, pair_kernel.hpp)
   double vol;       // V = m/ρ planar, A = m/(2π|y|ρ) axisymmetric (§2)
   double body;      // body index
   double flags;     // row_flags()

@@ -35,7 +35,7 @@ struct PairParticle {
   R px, py, bx, by; // position p + b (pair_inputs.hpp): the pair vector is b_j + (p_j − x_i)
   R vx, vy;         // velocity
   R sxx, syy, sxy;  // in-plane Cauchy stress −P I + S
-  R Z, Zs, c;       // ρ c_L, ρ c_S, c_L
+  R Z, Zs, c3;      // ρ c_L, ρ c_S, c_L/3
   R vol;            // V = m/ρ, or the axisymmetric area A
   R body, flags;    // body index; row_flags(): contact rule + 4 if fully failed
   R axx, ayy, axy;  // Gray–Monaghan artificial stress A (read only when it is on)
@@ -188,8 +188,9 @@ SHARD_INLINE PairContactT<R> contact_pair(const PairParticle<R>& l, const PairPa
     R a[4], b[4];
     kernel_detail::increments(l, dx, dy, frame, a);
     kernel_detail::increments(r, dx, dy, frame, b);
-    // Strong shock: the pair closes faster than min(c_l, c_r)/3 → first order.
-    smooth = !(L.u - Rt.u > min(l.c, r.c) / R(3.0));
+    // Strong shock: the pair closes faster than min(c_l, c_r)/3 → first order. The rows hold
+    // c/3 (a correctly rounded division is monotonic, so min(c_l/3, c_r/3) is min(c_l, c_r)/3).
+    smooth = !(L.u - Rt.u > min(l.c3, r.c3));
     const R du = Rt.u - L.u, dw = Rt.w - L.w, dsn = Rt.sn - L.sn, dtau = Rt.tau - L.tau;
     // ±½ × the limited increment is exact, so fusing it changes no bit and saves a product.
     using simd::fma;
