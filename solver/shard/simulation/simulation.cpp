@@ -41,7 +41,7 @@ struct Simulation::Impl {
         h(h_),
         reach(c),
         gap{c.numerics.contact_gap, c.scene.spacing, c.scene.geometry == Geometry::axisymmetric},
-        schedule(kSkin * h_, max_wall_speed(c)) {}
+        schedule(kSkin * h_, max_wall_speed(c), plane_normals(c)) {}
 
   // Skin of the neighbour lists, in units of h [choice, measured with bench_scenes on the
   // glass-rod pair]: the pair pass reads only the entries within the support (the gradient
@@ -50,6 +50,12 @@ struct Simulation::Impl {
   // took 14 % of the step; at 0.3 h, every tenth step and 3–5 %, with 36 listed slots per
   // particle instead of 28.
   static constexpr double kSkin = 0.3;
+  static std::vector<Vec2> plane_normals(const Case& c) {  // as Images makes its planes
+    std::vector<Vec2> n;
+    if (c.scene.geometry == Geometry::axisymmetric) n.emplace_back(0.0, 1.0);
+    for (const WallSpec& w : c.walls) n.push_back(w.normal.normalized());
+    return n;
+  }
   static double max_wall_speed(const Case& c) {
     double v = 0;
     for (const WallSpec& w : c.walls) v = std::max(v, w.velocity.norm());
@@ -192,6 +198,45 @@ void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
   if (error) std::rethrow_exception(error);
 }
 
+/// The fastest owned particle relative to `frame`, over every rank if `comm`.
+double fastest_relative(const ParticleStore& s, const Vec2& frame, const parallel::Communicator* comm) {
+  double v2 = 0;
+  const std::size_t n = s.n_owned;
+  const double fx = frame.x(), fy = frame.y();
+#pragma omp parallel for reduction(max : v2) schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const double ux = s.vx[k] - fx, uy = s.vy[k] - fy;
+    v2 = std::max(v2, ux * ux + uy * uy);
+  }
+  const double v = std::sqrt(v2);
+  return comm ? comm->max(v) : v;
+}
+
+/// The frame of lists about to be built (neighbour_schedule.hpp): the middle of the velocity
+/// range along the image planes, or the rest frame where that frame has the faster particle;
+/// `vrel` = the fastest particle relative to it. The same on every rank.
+Vec2 lists_frame(const ParticleStore& s, const NeighbourSchedule& schedule, const parallel::Communicator* comm,
+                 double& vrel) {
+  double lx = HUGE_VAL, ly = HUGE_VAL, hx = -HUGE_VAL, hy = -HUGE_VAL;
+  const std::size_t n = s.n_owned;
+#pragma omp parallel for reduction(min : lx, ly) reduction(max : hx, hy) schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    lx = std::min(lx, s.vx[k]), hx = std::max(hx, s.vx[k]);
+    ly = std::min(ly, s.vy[k]), hy = std::max(hy, s.vy[k]);
+  }
+  if (comm) lx = comm->min(lx), ly = comm->min(ly), hx = comm->max(hx), hy = comm->max(hy);
+  const double vmax = fastest_relative(s, Vec2::Zero(), comm);
+  if (!(lx <= hx && ly <= hy)) {  // no particles anywhere
+    vrel = vmax;
+    return Vec2::Zero();
+  }
+  const Vec2 u = schedule.frame_velocity(Vec2(lx, ly), Vec2(hx, hy));
+  vrel = fastest_relative(s, u, comm);
+  if (vrel < vmax) return u;
+  vrel = vmax;
+  return Vec2::Zero();
+}
+
 }  // namespace
 
 // The second half of the health check: an instability that conserves energy. Every state a
@@ -233,18 +278,16 @@ void Simulation::advance(double max_dt) {
   // Neighbour lists with a skin (neighbour_schedule.hpp): rebuilt when a particle may have
   // moved by half the skin, including the motion to this step's half state (Δt never
   // exceeds the CFL bound of the state at tⁿ, so the lists serve both stages).
-  double vmax2 = 0;
-  const std::size_t n0 = s.n_owned;
-#pragma omp parallel for reduction(max : vmax2) schedule(static)
-  for (std::size_t k = 0; k < n0; ++k) vmax2 = std::max(vmax2, s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
-  double vmax = std::sqrt(vmax2);
-  if (dom) vmax = comm_.max(vmax);
+  // Displacements count in the lists' frame, so a translating body uses up no skin.
+  const double vrel = fastest_relative(s, im.schedule.frame(), dom ? &comm_ : nullptr);
   const double dt_bound = std::fmin(next_dt(), max_dt);
   clock.lap(profile_.other);
   // Ranks rebuild together (one rank's motion decides for all: the serial decision).
-  const bool due = im.schedule.due(s, time_, dt_bound, vmax);
+  const bool due = im.schedule.due(s, time_, dt_bound, vrel);
   if (dom ? comm_.any(due) : due) {
-    const double skin = im.schedule.skin_for(dt_bound, vmax);
+    double frame_vrel = 0;
+    const Vec2 frame = lists_frame(s, im.schedule, dom ? &comm_ : nullptr, frame_vrel);
+    const double skin = im.schedule.skin_for(dt_bound, frame_vrel);
     const double cutoff = im.kernel.support() * (1.0 + 1e-9) + skin;
     if (dom) {  // new parts, migration and halo at the lists' range (parallel/domain.hpp)
       // Each particle's cost from the lists being replaced (none before the first build,
@@ -258,7 +301,7 @@ void Simulation::advance(double max_dt) {
     }
     im.stage.rebuild(s, time_, cutoff);
     im.nonlocal.rebuild(s, skin);
-    im.schedule.built(s, time_, skin);
+    im.schedule.built(s, time_, skin, frame);
   }
   const std::size_t no = s.n_owned;
   clock.lap(profile_.neighbours);
