@@ -315,7 +315,8 @@ TEST(Jh2NonlocalDamage, OwnIncrementAsTheAverageGivesTheLocalHistory) {
     for (const PathStep& st : compression_path(local)) {
       PointState a, b;
       ml.update(s, st.d, dt, st.rho, 0.0, mode, a);
-      mn.update(s, st.d, dt, st.rho, 0.0, mode, b, (a.eps_p - s.eps_p) / dt);
+      const double q = (a.eps_p - s.eps_p) / dt;
+      mn.update(s, st.d, dt, st.rho, 0.0, mode, b, &q);
       EXPECT_EQ(a.damage_driver, 0.0);  // a local material reports none
       ASSERT_NEAR(b.D, a.D, 1e-9) << name(mode);
       ASSERT_NEAR(b.P, a.P, 1e-6 * std::abs(a.P) + 1.0) << name(mode);
@@ -336,7 +337,8 @@ TEST(Jh2NonlocalDamage, NoAverageNoPlasticDamageButTensionStaysLocal) {
     double plastic = 0;
     for (const PathStep& st : compression_path(nl)) {
       PointState out;
-      m.update(s, st.d, 1e-9, st.rho, 0.0, mode, out, 0.0);
+      const double q = 0.0;
+      m.update(s, st.d, 1e-9, st.rho, 0.0, mode, out, &q);
       ASSERT_EQ(out.D, 0.0) << name(mode);  // yields, but its neighbourhood does not
       // The driver is the point's plastic strain rate: Δε_p/Δt of step 5.
       EXPECT_NEAR(out.damage_driver * 1e-9, out.eps_p - s.eps_p, 1e-15) << name(mode);
@@ -349,7 +351,8 @@ TEST(Jh2NonlocalDamage, NoAverageNoPlasticDamageButTensionStaysLocal) {
     StrainRate d;
     d.xx = 1e4;
     PointState t = m.initial_state(rho, 0.0), out;
-    m.update(t, d, 1e-9, rho, 0.0, mode, out, 0.0);
+    const double q = 0.0;
+    m.update(t, d, 1e-9, rho, 0.0, mode, out, &q);
     EXPECT_EQ(out.D, 1.0) << name(mode);
   }
 }
@@ -364,9 +367,10 @@ TEST(Jh2NonlocalDamage, D1ZeroFailsOnceTheAverageIsPositive) {
   for (Jh2Update mode : kModes) {
     const PointState s = m.initial_state(nl.rho0 * 1.001, 0.0);  // intact, elastic step
     PointState out;
-    m.update(s, d, 1e-9, nl.rho0 * 1.0011, 0.0, mode, out, 1e-3);
+    const double q = 1e-3, q0 = 0.0;
+    m.update(s, d, 1e-9, nl.rho0 * 1.0011, 0.0, mode, out, &q);
     EXPECT_EQ(out.D, 1.0) << name(mode);
-    m.update(s, d, 1e-9, nl.rho0 * 1.0011, 0.0, mode, out, 0.0);
+    m.update(s, d, 1e-9, nl.rho0 * 1.0011, 0.0, mode, out, &q0);
     EXPECT_EQ(out.D, 0.0) << name(mode);
   }
 }

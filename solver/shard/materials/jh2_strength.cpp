@@ -151,7 +151,7 @@ double Jh2Strength::pressure(const EosModel& eos, double rho, double e, double d
 
 Jh2Result Jh2Strength::update(const PointState& old, const Deviator& trial, double eps_rate,
                               double dt, double rho, double e, const EosModel& eos,
-                              Jh2Update mode, std::optional<double> q_bar) const {
+                              Jh2Update mode, const double* q_bar) const {
   const double sig_trial = equivalent_stress(trial);  // step 3
   if (mode == Jh2Update::explicit_lagged)
     return update_explicit(old, trial, sig_trial, eps_rate, dt, rho, e, eos, q_bar);
@@ -182,7 +182,7 @@ Jh2Result Jh2Strength::finish(const PointState& old, const Deviator& trial, doub
 Jh2Result Jh2Strength::update_explicit(const PointState& old, const Deviator& trial,
                                        double sig_trial, double eps_rate, double dt, double rho,
                                        double e, const EosModel& eos,
-                                       std::optional<double> q_bar) const {
+                                       const double* q_bar) const {
   const double rf = rate_factor(eps_rate);
   // Steps 6, 8, 9 with Pⁿ (lagged), computing only what this point needs (one pow() for an
   // intact point): σ_i unless it has failed, σ_f once damaged, ε_p^f when it yields.
@@ -214,7 +214,7 @@ Jh2Result Jh2Strength::update_explicit(const PointState& old, const Deviator& tr
 Jh2Result Jh2Strength::update_iterative(const PointState& old, const Deviator& trial,
                                         double sig_trial, double eps_rate, double dt,
                                         double rho, double e, const EosModel& eos,
-                                        std::optional<double> q_bar) const {
+                                        const double* q_bar) const {
   const double rf = rate_factor(eps_rate);
   const double mu = rho / rho0_ - 1.0;
   const double Dn = old.D;

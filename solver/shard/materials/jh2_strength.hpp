@@ -65,7 +65,6 @@
 // reached, and the explicit update does the same within a few steps (its ΔD grows by a
 // factor ≈ 1 + r per step), so the two agree to O(Δt) in strain.
 #include <algorithm>
-#include <optional>
 
 #include "shard/core/types.hpp"
 #include "shard/materials/eos.hpp"
@@ -145,22 +144,22 @@ class Jh2Strength {
 
   /// One update from the committed state `old` (method.md §7 steps 3–11, 13–15) given the
   /// elastic trial Ŝ (steps 1–2), the equivalent strain rate ε̇ (step 4), and ρ^{n+1},
-  /// e^{n+1}. `nonlocal_driver` (nonlocal damage only) is the averaged plastic strain
-  /// rate q̄, 1/s, whose Δt q̄ replaces the point's Δε_p in step 7. Throws std::runtime_error
+  /// e^{n+1}. `nonlocal_driver` (nonlocal damage only; null otherwise) points to the averaged
+  /// plastic strain rate q̄, 1/s, whose Δt q̄ replaces the point's Δε_p in step 7. Throws std::runtime_error
   /// if the iterative solve does not converge.
   Jh2Result update(const PointState& old, const Deviator& trial, double eps_rate, double dt,
                    double rho, double e, const EosModel& eos, Jh2Update mode,
-                   std::optional<double> nonlocal_driver = std::nullopt) const;
+                   const double* nonlocal_driver = nullptr) const;
   /// D^{n+1} from the averaged plastic strain rate q̄ (steps 6–7 with Δt q̄, rate-limited).
   double nonlocal_damage(const Jh2Surfaces& s, double D_old, double q_bar, double dt) const;
 
  private:
   Jh2Result update_explicit(const PointState& old, const Deviator& trial, double sig_trial,
                             double eps_rate, double dt, double rho, double e,
-                            const EosModel& eos, std::optional<double> q_bar) const;
+                            const EosModel& eos, const double* q_bar) const;
   Jh2Result update_iterative(const PointState& old, const Deviator& trial, double sig_trial,
                              double eps_rate, double dt, double rho, double e,
-                             const EosModel& eos, std::optional<double> q_bar) const;
+                             const EosModel& eos, const double* q_bar) const;
   /// Steps 10, 11, 13, 14, 15 for a chosen D^{n+1} and the surfaces `s` of that step.
   Jh2Result finish(const PointState& old, const Deviator& trial, double sig_trial,
                    const Jh2Surfaces& s, double D, double rho, double e,

@@ -84,12 +84,12 @@ double Material::shear_speed(double rho) const {
 
 void Material::update(const PointState& old, const StrainRate& d, double dt, double rho_new,
                       double e_new, Jh2Update mode, PointState& out,
-                      std::optional<double> nonlocal_driver) const {
-  // `old` and `out` may alias: read everything needed from `old` first.
-  const PointState o = old;
-  out = o;
-  out.rho = rho_new;
-  out.e = e_new;
+                      const double* nonlocal_driver) const {
+  // `old` and `out` may be one state, updated in place: each field of `old` is read before
+  // the same field of `out` is written (ρ and e last). In place there is no copy of the whole
+  // state, whose block load would wait on the field-by-field stores that just filled it.
+  const PointState& o = old;
+  if (&out != &old) out = old;  // the fields no model changes
 
   std::visit(
       [&](const auto& model) {
@@ -106,7 +106,7 @@ void Material::update(const PointState& old, const StrainRate& d, double dt, dou
             try {
               r = model.update(o, trial, equivalent_strain_rate(d), dt, rho_new, e_new,
                                models_->eos, mode,
-                               params_.damage_length > 0.0 ? nonlocal_driver : std::nullopt);
+                               params_.damage_length > 0.0 ? nonlocal_driver : nullptr);
             } catch (const std::runtime_error& err) {
               throw std::runtime_error("material '" + params_.name + "': " + err.what());
             }
@@ -141,6 +141,8 @@ void Material::update(const PointState& old, const StrainRate& d, double dt, dou
         }
       },
       models_->strength);
+  out.rho = rho_new;
+  out.e = e_new;
 }
 
 PointState Material::initial_state(double rho, double e) const {

@@ -2,7 +2,6 @@
 // A material = an EOS + a strength model, both selected by data (MaterialParams).
 // Interface contract used by the SPH integrator and by `shard point`.
 #include <memory>
-#include <optional>
 
 #include "shard/core/types.hpp"
 #include "shard/materials/material_params.hpp"
@@ -59,13 +58,16 @@ class Material {
   /// from the committed state `old` at tⁿ, the rate of deformation `d` (3D, with spin),
   /// and the new density rho_new and specific energy e_new, compute out.S (trial, return
   /// mapping, Jaumann rotation), out.P (EOS, bulking, tensile floor) and the damage state.
-  /// `old` is never modified, so a predictor stage can call this without committing.
+  /// `old` is not modified unless it is `out` itself (an update in place), so a predictor
+  /// stage can call this without committing.
   /// `nonlocal_driver`: for a JH-2 material with a damage_length, the averaged damage driver
-  /// of the point's neighbourhood (jh2_strength.hpp, "Nonlocal damage"); ignored otherwise.
+  /// of the point's neighbourhood (jh2_strength.hpp, "Nonlocal damage"); null or ignored
+  /// otherwise. A pointer, not a by-value optional: that is built in memory and read back
+  /// wider than written, a store-forwarding stall per particle.
   /// Throws std::runtime_error if the iterative JH-2 update does not converge.
   void update(const PointState& old, const StrainRate& d, double dt, double rho_new,
               double e_new, Jh2Update mode, PointState& out,
-              std::optional<double> nonlocal_driver = std::nullopt) const;
+              const double* nonlocal_driver = nullptr) const;
 
   /// The nonlocal damage length ℓ, m (0: local damage, the paper's).
   double damage_length() const {

@@ -183,11 +183,11 @@ void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
     // Exceptions (an unconverged JH-2 solve, an EOS out of range) must not cross the
     // OpenMP region: keep the first and rethrow after it.
     try {
-      PointState out;
+      PointState st = gather(n, k);  // updated in place (Material::update)
       const bool nonlocal = q_bar && m.damage_length() > 0.0;
-      m.update(gather(n, k), r.strain_rate(k), dt, rho, e, mode, out,
-               nonlocal ? std::optional<double>((*q_bar)[k]) : std::nullopt);
-      scatter(s, k, out);
+      m.update(st, r.strain_rate(k), dt, rho, e, mode, st,
+               nonlocal ? &(*q_bar)[k] : nullptr);
+      scatter(s, k, st);
       s.cL[k] = m.longitudinal_speed(rho, e);
       s.cS[k] = m.shear_speed(rho);
     } catch (...) {
