@@ -4,8 +4,6 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/LU>
-
 #include "shard/interaction/pair_gather.hpp"
 #include "shard/interaction/rates.hpp"
 
@@ -16,31 +14,26 @@ namespace {
 // Per-particle finish: M⁻¹ times the raw sums (exact for linear fields), or zero gradients
 // where M is near singular. A full interior neighbourhood gives M ≈ I (det ≈ 1); a corner
 // about 1/4. Below 0.05 the particle has too few neighbours for a meaningful gradient.
-template <int F>
-void finish(const double* m, double* g, unsigned char& valid) {
+// On packs, one particle per lane (the pass's block), or Pack<1> (the partner pass): det M =
+// M00 M11 − M10 M01, M⁻¹ = adj(M)/det, and M⁻¹v = (column 1) v_y fused onto (column 0) v_x.
+// `m` = the K = 4 + 2F sums, M row by row first; `g` = the kFieldGrads gradients.
+template <int F, class R>
+SHARD_INLINE auto finish(const R* m, R* g) {
   using G = PairInputs;
-  Mat2 M;
-  M << m[0], m[1], m[2], m[3];
-  const double det = M.determinant();
-  if (!(std::fabs(det) > 0.05)) {
-    for (int k = 0; k < G::kFieldGrads; ++k) g[k] = 0.0;
-    valid = 0;
-    return;
+  using simd::fma, simd::select;
+  const R det = m[0] * m[3] - m[2] * m[1];
+  const auto valid = simd::abs(det) > R(0.05);
+  const R inv_det = R(1.0) / select(valid, det, R(1.0));
+  const R i00 = m[3] * inv_det, i10 = -m[2] * inv_det, i01 = -m[1] * inv_det, i11 = m[0] * inv_det;
+  const R zero(0.0);
+  for (int f = 0; f < 5; ++f) {
+    const bool field = f < 2 || F == 5;
+    const R a = field ? m[4 + 2 * f] : zero, b = field ? m[5 + 2 * f] : zero;
+    g[2 * f] = select(valid, fma(i01, b, i00 * a), zero);
+    g[2 * f + 1] = select(valid, fma(i11, b, i10 * a), zero);
   }
-  valid = 1;
-  const Mat2 Minv = M.inverse();
-  auto grad = [&](int f) { return Vec2(Minv * Vec2(m[4 + 2 * f], m[5 + 2 * f])); };
-  const Vec2 gvx = grad(0), gvy = grad(1);
-  g[G::vxx] = gvx.x();
-  g[G::vxy] = gvx.y();
-  g[G::vyx] = gvy.x();
-  g[G::vyy] = gvy.y();
-  const int cols[3][2] = {{G::sxx_x, G::sxx_y}, {G::syy_x, G::syy_y}, {G::sxy_x, G::sxy_y}};
-  for (int f = 0; f < 3; ++f) {
-    const Vec2 v = F == 5 ? grad(2 + f) : Vec2::Zero();
-    g[cols[f][0]] = v.x();
-    g[cols[f][1]] = v.y();
-  }
+  static_assert(G::vxx == 0 && G::vyx == 2 && G::sxx_x == 4 && G::syy_x == 6 && G::sxy_x == 8 && G::kFieldGrads == 10);
+  return valid;
 }
 
 // Colour = true: also the foreign colour gradients of every owned row (PairInputs::colour_x/y
@@ -99,12 +92,15 @@ void gradient_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, A
           }
         }
       }
+      R grads[PairInputs::kFieldGrads];
+      const int valid = finish<F>(acc, grads).bits();
+      double out_g[PairInputs::kFieldGrads][W];
+      for (int k = 0; k < PairInputs::kFieldGrads; ++k) grads[k].store(out_g[k]);
       for (int l = 0; l < W && i0 + static_cast<std::size_t>(l) < no; ++l) {
-        double m[K];
-        for (int k = 0; k < K; ++k) m[k] = acc[k].lane(l);
         const std::size_t i = i0 + static_cast<std::size_t>(l);
         double* g = t.rows[i].g;
-        finish<F>(m, g, t.grad_valid[i]);
+        for (int k = 0; k < PairInputs::kFieldGrads; ++k) g[k] = out_g[k][l];
+        t.grad_valid[i] = static_cast<unsigned char>((valid >> l) & 1);
         t.foreign[i] = Colour && foreign.lane(l) > 0.0;
         g[PairInputs::colour_x] = Colour ? cx.lane(l) : 0.0;
         g[PairInputs::colour_y] = Colour ? cy.lane(l) : 0.0;
@@ -210,9 +206,9 @@ void partner_pass(PairInputs& t, const NeighbourList& nl, const Kernel& kern, co
       add_gradient_terms<F>(a, b, dx, dy, wr, simd::Mask<1>(true), acc);
     }
     if (!any) continue;
-    double m[K];
-    for (int k = 0; k < K; ++k) m[k] = acc[k].lane(0);
-    finish<F>(m, &grads[q * G::kFieldGrads], valid[q]);
+    R g[G::kFieldGrads];
+    valid[q] = static_cast<unsigned char>(finish<F>(acc, g).bits());
+    for (int k = 0; k < G::kFieldGrads; ++k) grads[q * G::kFieldGrads + static_cast<std::size_t>(k)] = g[k].lane(0);
     changed[q] = 1;
   }
   for (std::size_t q = 0; q < list.size(); ++q) {
