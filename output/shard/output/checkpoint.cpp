@@ -171,7 +171,7 @@ void dataset(Writer& w, hid_t group, const char* name, const T* data, hid_t mem_
     const hsize_t chunk[1] = {std::min<hsize_t>(dims[0], 65536)};
     H5Pset_chunk(dcpl.get(), 1, chunk);
     H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), 4);
+    H5Pset_deflate(dcpl.get(), 1);
   }
   H5 d(H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
   w.check(d.ok(), std::string("dataset ") + name);

@@ -134,6 +134,7 @@ void write_vtu(const std::filesystem::path& path, const ParticleStore& s, const 
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary, not base64
   w->SetCompressorTypeToZLib();
+  w->SetCompressionLevel(1);  // the fastest: particle doubles compress little at any level
   w->SetHeaderTypeToUInt64();
   w->SetIdTypeToInt64();
   if (w->Write() != 1 || w->GetErrorCode() != 0)
