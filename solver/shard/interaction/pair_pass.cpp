@@ -166,22 +166,29 @@ void InteractionDriver::source_terms(const ParticleStore& s, Rates& out) const {
   // particles are kept at y >= 0.1h by reflect_axis(), so 1/y <= 10/h is bounded, while the
   // regularised form would damp the first lattice row (y = Δ/2) by 6.8 % at h = 1.3Δ and
   // break homologous expansion next to the axis (tests/numerics/test_axisymmetric.cpp).
-  const std::size_t no = s.n_owned;
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < no; ++k) {
-    const double inv_y = 1.0 / s.y[k];
-    const double rho = s.rho[k];
-    const double vy = s.vy[k];
-    out.drho[k] += -rho * vy * inv_y;
-    out.Lzz[k] = vy * inv_y;
-    if (s.has_deviator) {
-      out.hx[k] = s.sxy[k] * inv_y / rho;
-      out.hy[k] = (s.syy[k] - s.szz[k]) * inv_y / rho;
-      out.de_hoop[k] = (s.szz[k] - s.P[k]) * vy * inv_y / rho;
+  // On packs of rows (their divisions are most of the cost), the rest one by one: the same
+  // operations on every row.
+  const bool deviator = s.has_deviator;
+  auto rows = [&]<int W>(simd::Pack<W>, std::size_t k) {
+    using R = simd::Pack<W>;
+    const R inv_y = R(1.0) / R::load(&s.y[k]);
+    const R rho = R::load(&s.rho[k]), vy = R::load(&s.vy[k]), P = R::load(&s.P[k]);
+    (R::load(&out.drho[k]) + -rho * vy * inv_y).store(&out.drho[k]);
+    (vy * inv_y).store(&out.Lzz[k]);
+    if (deviator) {
+      const R szz = R::load(&s.szz[k]);
+      (R::load(&s.sxy[k]) * inv_y / rho).store(&out.hx[k]);
+      ((R::load(&s.syy[k]) - szz) * inv_y / rho).store(&out.hy[k]);
+      ((szz - P) * vy * inv_y / rho).store(&out.de_hoop[k]);
     } else {
-      out.de_hoop[k] = -s.P[k] * vy * inv_y / rho;
+      (-P * vy * inv_y / rho).store(&out.de_hoop[k]);
     }
-  }
+  };
+  constexpr int W = simd::kWidth;
+  const std::size_t packs = s.n_owned / W;
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < packs; ++b) rows(simd::Pack<W>(0.0), b * W);
+  for (std::size_t k = packs * W; k < s.n_owned; ++k) rows(simd::Pack<1>(0.0), k);
 }
 
 }  // namespace shard
