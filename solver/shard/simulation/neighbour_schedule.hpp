@@ -13,6 +13,7 @@
 // R u = u: u lies along every image plane (it is zero if two planes cross). Pairs beyond the
 // support add nothing and every sum is in key order (neighbour_list.hpp), so the rates do not
 // depend on when the lists were built: a restart rebuilds at once and continues bit for bit.
+#include <utility>
 #include <vector>
 
 #include "shard/core/types.hpp"
