@@ -138,7 +138,7 @@ void Images::fill(PairInputs& t, double time) const {
     img.c3 = src.c3;
     img.vol = src.vol;
     img.body = src.body;
-    img.flags = row_flags(m.rule, src.flags >= 4.0);
+    img.flags = row_flags(m.rule, row_failed(src.flags));
     img.key = src.key + static_cast<double>(code_[g]);
     t.source[k] = static_cast<std::int32_t>(s);
     t.transform[k] = code_[g];

@@ -88,9 +88,7 @@ bool has_sliding_rows(const PairInputs& t) {
   const double body0 = t.rows[0].body;
   // From the end: the images and the last body's rows, where a scene that has them shows it.
   for (std::size_t k = t.n_rows; k-- > 0;) {
-    const double f = t.rows[k].flags;
-    const double rule = f >= 4.0 ? f - 4.0 : f;
-    if (t.rows[k].body != body0 || rule == static_cast<double>(ContactRule::sliding)) return true;
+    if (t.rows[k].body != body0 || row_rule(t.rows[k].flags) == static_cast<double>(ContactRule::sliding)) return true;
   }
   return false;
 }

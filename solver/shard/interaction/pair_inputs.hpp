@@ -29,6 +29,9 @@ namespace shard {
 inline double row_flags(ContactRule rule, bool failed) {
   return static_cast<double>(static_cast<int>(rule)) + (failed ? 4.0 : 0.0);
 }
+/// The two parts of row_flags(): whether the particle is fully failed, and the contact rule.
+inline bool row_failed(double flags) { return flags >= 4.0; }
+inline double row_rule(double flags) { return row_failed(flags) ? flags - 4.0 : flags; }
 
 /// One row of the pair inputs: 32 doubles in four blocks of eight, so the SIMD passes load a
 /// neighbour slot's rows block by block and transpose them in registers (pair_gather.hpp)

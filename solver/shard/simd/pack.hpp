@@ -107,9 +107,6 @@ SHARD_INLINE Pack<1> abs(Pack<1> a) { return Pack<1>(std::fabs(a.v)); }
 SHARD_INLINE Pack<1> sqrt(Pack<1> a) { return Pack<1>(std::sqrt(a.v)); }
 SHARD_INLINE Pack<1> fma(Pack<1> a, Pack<1> b, Pack<1> c) { return Pack<1>(fma(a.v, b.v, c.v)); }
 SHARD_INLINE Pack<1> copysign(Pack<1> mag, Pack<1> sgn) { return Pack<1>(std::copysign(mag.v, sgn.v)); }
-/// The argument of smaller magnitude (b where |a| = |b|; the minmod limiter's use has a = b
-/// there).
-SHARD_INLINE Pack<1> min_abs(Pack<1> a, Pack<1> b) { return std::fabs(a.v) < std::fabs(b.v) ? a : b; }
 
 /// Transposed load: out[f] lane l = row[l][f] for f < 8 — eight consecutive doubles of each of
 /// W rows (64-byte aligned), as eight packs. The pair passes read neighbour rows this way.
@@ -190,12 +187,10 @@ SHARD_INLINE Pack<8> abs(Pack<8> a) {
 SHARD_INLINE Pack<8> sqrt(Pack<8> a) { return Pack<8>(_mm512_maskz_sqrt_pd(0xFF, a.v)); }
 SHARD_INLINE Pack<8> fma(Pack<8> a, Pack<8> b, Pack<8> c) { return Pack<8>(_mm512_fmadd_pd(a.v, b.v, c.v)); }
 // vrangepd's min-abs (imm 2: |a| <= |b| ? a : b, the chosen value's sign) is one instruction
-// for the compare and blend; it returns a where |a| = |b|, the others b: the same value unless
-// a = −b, which the minmod limiter sends to zero.
+// for the compare and blend; it returns a where |a| = |b|, the generic min_abs below b: the
+// same value unless a = −b, which the minmod limiter sends to zero.
 #if defined(__AVX512DQ__)
 SHARD_INLINE Pack<8> min_abs(Pack<8> a, Pack<8> b) { return Pack<8>(_mm512_range_pd(a.v, b.v, 2)); }
-#else
-SHARD_INLINE Pack<8> min_abs(Pack<8> a, Pack<8> b) { return select(abs(a) < abs(b), a, b); }
 #endif
 SHARD_INLINE Pack<8> copysign(Pack<8> mag, Pack<8> sgn) {
   const __m512i s = _mm512_set1_epi64(INT64_MIN);
@@ -466,8 +461,8 @@ inline void load_transposed(const double* const row[2], Pack<2> out[8]) {
 }
 #endif
 
-/// The argument of smaller magnitude (either where |a| = |b| and a = b), for the backends
-/// without an instruction for it.
+/// The argument of smaller magnitude, b where |a| = |b| (the minmod limiter's use has a = b
+/// there), for the scalar reference and the backends without an instruction for it.
 template <int W>
 SHARD_INLINE Pack<W> min_abs(Pack<W> a, Pack<W> b) {
   return select(abs(a) < abs(b), a, b);
