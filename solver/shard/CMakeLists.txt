@@ -11,6 +11,7 @@ add_library(shard_numerics OBJECT
   interaction/contact_gap.cpp
   interaction/nonlocal_average.cpp
   integration/time_step.cpp
+  integration/advance_state.cpp
   simulation/scene_builder.cpp
   simulation/stage.cpp
   simulation/neighbour_schedule.cpp

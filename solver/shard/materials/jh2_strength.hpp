@@ -154,6 +154,8 @@ class Jh2Strength {
   double nonlocal_damage(const Jh2Surfaces& s, double D_old, double q_bar, double dt) const;
 
  private:
+  friend class Jh2ElasticPack;  // the same update on SIMD packs (jh2_elastic_pack.hpp)
+
   Jh2Result update_explicit(const PointState& old, const Deviator& trial, double sig_trial,
                             double eps_rate, double dt, double rho, double e,
                             const EosModel& eos, const double* q_bar) const;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -11,6 +12,7 @@
 #include "shard/materials/deviator.hpp"
 #include "shard/materials/eos.hpp"
 #include "shard/materials/jaumann.hpp"
+#include "shard/materials/jh2_elastic_pack.hpp"
 #include "shard/materials/jh2_strength.hpp"
 #include "shard/materials/johnson_cook.hpp"
 #include "shard/materials/strength.hpp"
@@ -36,11 +38,17 @@ StrengthModel make_strength(const MaterialParams& p) {
 struct Material::Models {
   EosModel eos;
   StrengthModel strength;
+  std::optional<Jh2ElasticPack> elastic_pack;  // JH-2 + JH-2 polynomial, local damage only
+
+  explicit Models(const MaterialParams& p) : eos(make_eos(p)), strength(make_strength(p)) {
+    const auto* jh2 = std::get_if<Jh2Strength>(&strength);
+    const auto* poly = std::get_if<Jh2PolynomialEos>(&eos);
+    if (jh2 && poly && !(p.damage_length > 0.0)) elastic_pack.emplace(*jh2, *poly);
+  }
 };
 
 Material::Material(MaterialParams params)
-    : params_(std::move(params)),
-      models_(std::make_unique<Models>(Models{make_eos(params_), make_strength(params_)})) {}
+    : params_(std::move(params)), models_(std::make_unique<Models>(params_)) {}
 
 Material::~Material() = default;
 Material::Material(Material&&) noexcept = default;
@@ -143,6 +151,10 @@ void Material::update(const PointState& old, const StrainRate& d, double dt, dou
       models_->strength);
   out.rho = rho_new;
   out.e = e_new;
+}
+
+const Jh2ElasticPack* Material::elastic_pack() const {
+  return models_->elastic_pack ? &*models_->elastic_pack : nullptr;
 }
 
 PointState Material::initial_state(double rho, double e) const {

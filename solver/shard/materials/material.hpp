@@ -9,6 +9,8 @@
 
 namespace shard {
 
+class Jh2ElasticPack;
+
 class Material {
  public:
   explicit Material(MaterialParams params);
@@ -68,6 +70,11 @@ class Material {
   void update(const PointState& old, const StrainRate& d, double dt, double rho_new,
               double e_new, Jh2Update mode, PointState& out,
               const double* nonlocal_driver = nullptr) const;
+
+  /// The explicit update on SIMD packs for the points whose step is elastic
+  /// (jh2_elastic_pack.hpp): JH-2 strength with the JH-2 polynomial EOS and local damage;
+  /// null for every other material.
+  const Jh2ElasticPack* elastic_pack() const;
 
   /// The nonlocal damage length ℓ, m (0: local damage, the paper's).
   double damage_length() const {

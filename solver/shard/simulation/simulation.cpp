@@ -6,6 +6,7 @@
 #include <exception>
 #include <sstream>
 
+#include "shard/integration/advance_state.hpp"
 #include "shard/integration/time_step.hpp"
 #include "shard/interaction/contact_gap.hpp"
 #include "shard/interaction/nonlocal_average.hpp"
@@ -115,88 +116,6 @@ void Simulation::set_clock(double time, std::int64_t step, double last_dt) {
 }
 
 namespace {
-
-/// Gather the committed state of particle k into a PointState.
-PointState gather(const ParticleStore& s, std::size_t k) {
-  PointState p;
-  p.rho = s.rho[k];
-  p.e = s.e[k];
-  p.P = s.P[k];
-  if (s.has_deviator) p.S = {s.sxx[k], s.syy[k], s.sxy[k], s.szz[k]};
-  if (s.has_plastic) p.eps_p = s.eps_p[k];
-  if (s.has_damage) {
-    p.D = s.D[k];
-    p.dP = s.dP[k];
-    p.sig_e = s.sig_e[k];
-    p.sig_e_prev = s.sig_e_prev[k];
-  }
-  if (s.has_nonlocal) p.damage_driver = s.damage_driver[k];
-  if (s.has_temperature) p.temperature = s.temperature[k];
-  return p;
-}
-
-void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
-  s.P[k] = p.P;
-  if (s.has_deviator) {
-    s.sxx[k] = p.S.xx;
-    s.syy[k] = p.S.yy;
-    s.sxy[k] = p.S.xy;
-    s.szz[k] = p.S.zz;
-  }
-  if (s.has_plastic) s.eps_p[k] = p.eps_p;
-  if (s.has_damage) {
-    s.D[k] = p.D;
-    s.dP[k] = p.dP;
-    s.sig_e[k] = p.sig_e;
-    s.sig_e_prev[k] = p.sig_e_prev;
-  }
-  if (s.has_nonlocal) s.damage_driver[k] = p.damage_driver;
-  if (s.has_temperature) s.temperature[k] = p.temperature;
-}
-
-/// Advance the owned particles from the committed state `n` by `dt` with the rates `r`
-/// (evaluated at the stage state held in `s`): velocity, energy, Padé density, and the
-/// constitutive update on the new state (method.md §8). Positions are set by the caller.
-/// `q_bar`: the averaged damage drivers of the owned rows (nonlocal damage), or null.
-void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
-                   const std::vector<Material>& mats, Jh2Update mode,
-                   const std::vector<double>* q_bar) {
-  std::exception_ptr error;
-  const std::size_t no = s.n_owned;
-  // One static loop over all owned rows, each with its body's material: the same split
-  // between threads as the passes that wrote the rates and the state. A loop per body splits
-  // each body in halves instead, and every thread then reads rows the other core has just
-  // written, a cache-line transfer per row that made this update as slow on 2 threads as on 1.
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < no; ++k) {
-    const Material& m = mats[static_cast<std::size_t>(s.body[k])];
-    const double eps = -dt * r.drho[k] / s.rho[k];  // ε from the stage state's ρ
-    const double rho = pade_density(n.rho[k], eps);
-    const Vec2 v0(n.vx[k], n.vy[k]);
-    const Vec2 v1 = v0 + dt * r.acceleration(k);
-    // Pair work at the mean velocity: exact discrete energy balance (rates.hpp).
-    const double e = n.e[k] + dt * r.energy_rate(k, 0.5 * (v0 + v1));
-    s.vx[k] = v1.x();
-    s.vy[k] = v1.y();
-    s.rho[k] = rho;
-    s.e[k] = e;
-    // Exceptions (an unconverged JH-2 solve, an EOS out of range) must not cross the
-    // OpenMP region: keep the first and rethrow after it.
-    try {
-      PointState st = gather(n, k);  // updated in place (Material::update)
-      const bool nonlocal = q_bar && m.damage_length() > 0.0;
-      m.update(st, r.strain_rate(k), dt, rho, e, mode, st,
-               nonlocal ? &(*q_bar)[k] : nullptr);
-      scatter(s, k, st);
-      s.cL[k] = m.longitudinal_speed(rho, e);
-      s.cS[k] = m.shear_speed(rho);
-    } catch (...) {
-#pragma omp critical
-      if (!error) error = std::current_exception();
-    }
-  }
-  if (error) std::rethrow_exception(error);
-}
 
 /// The fastest owned particle relative to `frame`, over every rank if `comm`.
 double fastest_relative(const ParticleStore& s, const Vec2& frame, const parallel::Communicator* comm) {

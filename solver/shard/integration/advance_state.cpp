@@ -1,0 +1,182 @@
+// One stage's update of the owned particles (advance_state.hpp).
+#include "shard/integration/advance_state.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <exception>
+
+#include "shard/integration/time_step.hpp"
+#include "shard/interaction/rates.hpp"
+#include "shard/materials/jh2_elastic_pack.hpp"
+#include "shard/simd/pack.hpp"
+
+namespace shard {
+
+namespace {
+
+/// Gather the committed state of particle k into a PointState.
+PointState gather(const ParticleStore& s, std::size_t k) {
+  PointState p;
+  p.rho = s.rho[k];
+  p.e = s.e[k];
+  p.P = s.P[k];
+  if (s.has_deviator) p.S = {s.sxx[k], s.syy[k], s.sxy[k], s.szz[k]};
+  if (s.has_plastic) p.eps_p = s.eps_p[k];
+  if (s.has_damage) {
+    p.D = s.D[k];
+    p.dP = s.dP[k];
+    p.sig_e = s.sig_e[k];
+    p.sig_e_prev = s.sig_e_prev[k];
+  }
+  if (s.has_nonlocal) p.damage_driver = s.damage_driver[k];
+  if (s.has_temperature) p.temperature = s.temperature[k];
+  return p;
+}
+
+void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
+  s.P[k] = p.P;
+  if (s.has_deviator) {
+    s.sxx[k] = p.S.xx;
+    s.syy[k] = p.S.yy;
+    s.sxy[k] = p.S.xy;
+    s.szz[k] = p.S.zz;
+  }
+  if (s.has_plastic) s.eps_p[k] = p.eps_p;
+  if (s.has_damage) {
+    s.D[k] = p.D;
+    s.dP[k] = p.dP;
+    s.sig_e[k] = p.sig_e;
+    s.sig_e_prev[k] = p.sig_e_prev;
+  }
+  if (s.has_nonlocal) s.damage_driver[k] = p.damage_driver;
+  if (s.has_temperature) s.temperature[k] = p.temperature;
+}
+
+/// Velocity and energy of row k over dt (pair work at the mean velocity: exact discrete
+/// energy balance, rates.hpp), and its Padé density from the stage state's ρ.
+struct Advanced {
+  double rho, e;
+};
+Advanced advance_motion(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
+                        std::size_t k) {
+  const double eps = -dt * r.drho[k] / s.rho[k];  // ε from the stage state's ρ
+  const double rho = pade_density(n.rho[k], eps);
+  const Vec2 v0(n.vx[k], n.vy[k]);
+  const Vec2 v1 = v0 + dt * r.acceleration(k);
+  const double e = n.e[k] + dt * r.energy_rate(k, 0.5 * (v0 + v1));
+  s.vx[k] = v1.x();
+  s.vy[k] = v1.y();
+  s.rho[k] = rho;
+  s.e[k] = e;
+  return {rho, e};
+}
+
+/// The constitutive update of row k at its new ρ and e, one point at a time.
+void update_point(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
+                  const Material& m, Jh2Update mode, const std::vector<double>* q_bar,
+                  std::size_t k, Advanced a) {
+  PointState st = gather(n, k);  // updated in place (Material::update)
+  const bool nonlocal = q_bar && m.damage_length() > 0.0;
+  m.update(st, r.strain_rate(k), dt, a.rho, a.e, mode, st, nonlocal ? &(*q_bar)[k] : nullptr);
+  scatter(s, k, st);
+  s.cL[k] = m.longitudinal_speed(a.rho, a.e);
+  s.cS[k] = m.shear_speed(a.rho);
+}
+
+using Lanes = simd::Wide;
+constexpr int kLanes = simd::kWidth;
+
+/// Rows [k, k + kLanes) of one material with an elastic pack: advance_motion and the
+/// explicit JH-2 update on packs, the same operations as row by row; the rows whose step is
+/// not elastic then go through update_point.
+void advance_lanes(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
+                   const Material& m, const Jh2ElasticPack& pack, std::size_t k) {
+  const auto at = [k](const std::vector<double>& v) { return Lanes::load(&v[k]); };
+  const auto put = [k](std::vector<double>& v, Lanes x) { x.store(&v[k]); };
+  const Lanes span(dt);
+  const Lanes eps = Lanes(-dt) * at(r.drho) / at(s.rho);
+  const Lanes rho = at(n.rho) * (Lanes(2.0) - eps) / (Lanes(2.0) + eps);  // pade_density
+  Lanes ax = at(r.ax), ay = at(r.ay);
+  const bool hoop = !r.hx.empty();
+  const Lanes vx0 = at(n.vx), vy0 = at(n.vy);
+  const Lanes vx1 = vx0 + span * (hoop ? ax + at(r.hx) : ax);
+  const Lanes vy1 = vy0 + span * (hoop ? ay + at(r.hy) : ay);
+  const Lanes vmx = Lanes(0.5) * (vx0 + vx1), vmy = Lanes(0.5) * (vy0 + vy1);
+  Lanes rate = at(r.power) - (ax * vmx + ay * vmy);  // Rates::energy_rate
+  if (!r.de_hoop.empty()) rate = rate + at(r.de_hoop);
+  const Lanes e = at(n.e) + span * rate;
+  put(s.vx, vx1);
+  put(s.vy, vy1);
+  put(s.rho, rho);
+  put(s.e, e);
+
+  Jh2Lanes<kLanes> x{at(n.sxx), at(n.syy), at(n.sxy), at(n.szz), at(n.P),
+                     at(n.D),   at(n.dP),  at(n.sig_e)};
+  const Lanes lxy = at(r.Lxy), lyx = at(r.Lyx);
+  const StrainRateLanes<kLanes> d{at(r.Lxx), at(r.Lyy), Lanes(0.5) * (lxy + lyx), at(r.Lzz),
+                                  Lanes(0.5) * (lxy - lyx)};  // Rates::strain_rate
+  const int elastic = pack.step(x, d, dt, rho).bits();
+  put(s.sxx, x.sxx);
+  put(s.syy, x.syy);
+  put(s.sxy, x.sxy);
+  put(s.szz, x.szz);
+  put(s.P, x.P);
+  put(s.sig_e, x.sig_e);
+  put(s.sig_e_prev, at(n.sig_e));
+  put(s.D, at(n.D));
+  put(s.dP, at(n.dP));
+  if (s.has_plastic) put(s.eps_p, at(n.eps_p) + Lanes(0.0));  // ε_p + Δε_p, Δε_p = 0
+  if (s.has_nonlocal) put(s.damage_driver, Lanes(0.0));
+  if (s.has_temperature) put(s.temperature, at(n.temperature));
+  Lanes cL, cS;
+  pack.speeds(rho, cL, cS);
+  put(s.cL, cL);
+  put(s.cS, cS);
+  if (elastic == (1 << kLanes) - 1) return;
+  for (int l = 0; l < kLanes; ++l)
+    if (!(elastic >> l & 1))
+      update_point(s, n, r, dt, m, Jh2Update::explicit_lagged, nullptr, k + l,
+                   {rho.lane(l), e.lane(l)});
+}
+
+}  // namespace
+
+void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
+                   const std::vector<Material>& mats, Jh2Update mode,
+                   const std::vector<double>* q_bar) {
+  std::exception_ptr error;
+  const std::size_t no = s.n_owned;
+  const std::size_t blocks = (no + kLanes - 1) / kLanes;
+  const bool packs = mode == Jh2Update::explicit_lagged && s.has_deviator && s.has_damage;
+  // One static loop over all owned rows, each with its body's material: the same split
+  // between threads as the passes that wrote the rates and the state. A loop per body splits
+  // each body in halves instead, and every thread then reads rows the other core has just
+  // written, a cache-line transfer per row that made this update as slow on 2 threads as on 1.
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t k0 = b * kLanes, k1 = std::min(no, k0 + kLanes);
+    // Exceptions must not cross the OpenMP region: keep the first and rethrow after it.
+    try {
+      const std::int32_t body = s.body[k0];
+      const Material& m0 = mats[static_cast<std::size_t>(body)];
+      if (packs && k1 - k0 == kLanes && m0.elastic_pack()) {
+        bool one_body = true;
+        for (std::size_t k = k0 + 1; k < k1; ++k) one_body = one_body && s.body[k] == body;
+        if (one_body) {
+          advance_lanes(s, n, r, dt, m0, *m0.elastic_pack(), k0);
+          continue;
+        }
+      }
+      for (std::size_t k = k0; k < k1; ++k) {
+        const Material& m = mats[static_cast<std::size_t>(s.body[k])];
+        update_point(s, n, r, dt, m, mode, q_bar, k, advance_motion(s, n, r, dt, k));
+      }
+    } catch (...) {
+#pragma omp critical
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace shard
