@@ -121,8 +121,14 @@ simd::Mask<W> Jh2ElasticPack::step(Jh2Lanes<W>& x, const StrainRateLanes<W>& d, 
   const R theta = d.spin * R(dt);
   const simd::Mask<W> turns = theta != R(0.0);
   if (turns.any()) {
-    const R c = per_lane(turns, theta, 1.0, [](double v) { return std::cos(v); });
-    const R n = per_lane(turns, theta, 0.0, [](double v) { return std::sin(v); });
+    alignas(64) double t[W], cos_t[W], sin_t[W];
+    theta.store(t);
+    const int bits = turns.bits();
+    for (int l = 0; l < W; ++l) {  // cos and sin of one angle: one sincos call
+      cos_t[l] = (bits >> l & 1) ? std::cos(t[l]) : 1.0;
+      sin_t[l] = (bits >> l & 1) ? std::sin(t[l]) : 0.0;
+    }
+    const R c = R::load(cos_t), n = R::load(sin_t);
     const R a = sxx, b = sxy, dd = syy;
     x.sxx = simd::select(turns, c * c * a + R(2.0) * c * n * b + n * n * dd, a);
     x.syy = simd::select(turns, n * n * a - R(2.0) * c * n * b + c * c * dd, dd);
