@@ -52,35 +52,49 @@ void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
   if (s.has_temperature) s.temperature[k] = p.temperature;
 }
 
-/// Velocity and energy of row k over dt (pair work at the mean velocity: exact discrete
-/// energy balance, rates.hpp), and its Padé density from the stage state's ρ.
+/// Velocity and energy of rows [k, k + W) over dt, and their Padé density from the stage
+/// state's ρ (method.md §8): one source for the scalar rows (W = 1) and the packs. The pair
+/// forces work at the mean of the old and new velocities, de/dt = power − a_pair·v̄ + de_hoop
+/// (the exact discrete energy balance, rates.hpp).
+template <int W>
 struct Advanced {
-  double rho, e;
+  simd::Pack<W> rho, e;
 };
-Advanced advance_motion(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
-                        std::size_t k) {
-  const double eps = -dt * r.drho[k] / s.rho[k];  // ε from the stage state's ρ
-  const double rho = pade_density(n.rho[k], eps);
-  const Vec2 v0(n.vx[k], n.vy[k]);
-  const Vec2 v1 = v0 + dt * r.acceleration(k);
-  const double e = n.e[k] + dt * r.energy_rate(k, 0.5 * (v0 + v1));
-  s.vx[k] = v1.x();
-  s.vy[k] = v1.y();
-  s.rho[k] = rho;
-  s.e[k] = e;
+template <int W>
+Advanced<W> advance_motion(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
+                           std::size_t k) {
+  using R = simd::Pack<W>;
+  const auto at = [k](const std::vector<double>& v) { return R::load(&v[k]); };
+  const auto put = [k](std::vector<double>& v, R x) { x.store(&v[k]); };
+  const R span(dt);
+  const R eps = R(-dt) * at(r.drho) / at(s.rho);  // ε from the stage state's ρ
+  const R rho = pade_density(at(n.rho), eps);
+  const R ax = at(r.ax), ay = at(r.ay);  // the pair forces; with the hoop terms, the total
+  const bool hoop = !r.hx.empty();
+  const R vx0 = at(n.vx), vy0 = at(n.vy);
+  const R vx1 = vx0 + span * (hoop ? ax + at(r.hx) : ax);
+  const R vy1 = vy0 + span * (hoop ? ay + at(r.hy) : ay);
+  const R vmx = R(0.5) * (vx0 + vx1), vmy = R(0.5) * (vy0 + vy1);
+  R rate = at(r.power) - (ax * vmx + ay * vmy);
+  if (!r.de_hoop.empty()) rate = rate + at(r.de_hoop);
+  const R e = at(n.e) + span * rate;
+  put(s.vx, vx1);
+  put(s.vy, vy1);
+  put(s.rho, rho);
+  put(s.e, e);
   return {rho, e};
 }
 
 /// The constitutive update of row k at its new ρ and e, one point at a time.
 void update_point(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
                   const Material& m, Jh2Update mode, const std::vector<double>* q_bar,
-                  std::size_t k, Advanced a) {
+                  std::size_t k, double rho, double e) {
   PointState st = gather(n, k);  // updated in place (Material::update)
   const bool nonlocal = q_bar && m.damage_length() > 0.0;
-  m.update(st, r.strain_rate(k), dt, a.rho, a.e, mode, st, nonlocal ? &(*q_bar)[k] : nullptr);
+  m.update(st, r.strain_rate(k), dt, rho, e, mode, st, nonlocal ? &(*q_bar)[k] : nullptr);
   scatter(s, k, st);
-  s.cL[k] = m.longitudinal_speed(a.rho, a.e);
-  s.cS[k] = m.shear_speed(a.rho);
+  s.cL[k] = m.longitudinal_speed(rho, e);
+  s.cS[k] = m.shear_speed(rho);
 }
 
 using Lanes = simd::Wide;
@@ -93,23 +107,7 @@ void advance_lanes(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
                    const Material& m, const Jh2ElasticPack& pack, std::size_t k) {
   const auto at = [k](const std::vector<double>& v) { return Lanes::load(&v[k]); };
   const auto put = [k](std::vector<double>& v, Lanes x) { x.store(&v[k]); };
-  const Lanes span(dt);
-  const Lanes eps = Lanes(-dt) * at(r.drho) / at(s.rho);
-  const Lanes rho = at(n.rho) * (Lanes(2.0) - eps) / (Lanes(2.0) + eps);  // pade_density
-  Lanes ax = at(r.ax), ay = at(r.ay);
-  const bool hoop = !r.hx.empty();
-  const Lanes vx0 = at(n.vx), vy0 = at(n.vy);
-  const Lanes vx1 = vx0 + span * (hoop ? ax + at(r.hx) : ax);
-  const Lanes vy1 = vy0 + span * (hoop ? ay + at(r.hy) : ay);
-  const Lanes vmx = Lanes(0.5) * (vx0 + vx1), vmy = Lanes(0.5) * (vy0 + vy1);
-  Lanes rate = at(r.power) - (ax * vmx + ay * vmy);  // Rates::energy_rate
-  if (!r.de_hoop.empty()) rate = rate + at(r.de_hoop);
-  const Lanes e = at(n.e) + span * rate;
-  put(s.vx, vx1);
-  put(s.vy, vy1);
-  put(s.rho, rho);
-  put(s.e, e);
-
+  const auto [rho, e] = advance_motion<kLanes>(s, n, r, dt, k);
   Jh2Lanes<kLanes> x{at(n.sxx), at(n.syy), at(n.sxy), at(n.szz), at(n.P),
                      at(n.D),   at(n.dP),  at(n.sig_e)};
   const Lanes lxy = at(r.Lxy), lyx = at(r.Lyx);
@@ -135,19 +133,20 @@ void advance_lanes(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
   if (elastic == (1 << kLanes) - 1) return;
   for (int l = 0; l < kLanes; ++l)
     if (!(elastic >> l & 1))
-      update_point(s, n, r, dt, m, Jh2Update::explicit_lagged, nullptr, k + l,
-                   {rho.lane(l), e.lane(l)});
+      update_point(s, n, r, dt, m, Jh2Update::explicit_lagged, nullptr, k + l, rho.lane(l),
+                   e.lane(l));
 }
 
 }  // namespace
 
 void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
                    const std::vector<Material>& mats, Jh2Update mode,
-                   const std::vector<double>* q_bar) {
+                   const std::vector<double>* q_bar, PassWidth width) {
   std::exception_ptr error;
   const std::size_t no = s.n_owned;
   const std::size_t blocks = (no + kLanes - 1) / kLanes;
-  const bool packs = mode == Jh2Update::explicit_lagged && s.has_deviator && s.has_damage;
+  const bool packs = width == PassWidth::simd && mode == Jh2Update::explicit_lagged &&
+                     s.has_deviator && s.has_damage;
   // One static loop over all owned rows, each with its body's material: the same split
   // between threads as the passes that wrote the rates and the state. A loop per body splits
   // each body in halves instead, and every thread then reads rows the other core has just
@@ -169,7 +168,8 @@ void advance_state(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
       }
       for (std::size_t k = k0; k < k1; ++k) {
         const Material& m = mats[static_cast<std::size_t>(s.body[k])];
-        update_point(s, n, r, dt, m, mode, q_bar, k, advance_motion(s, n, r, dt, k));
+        const Advanced<1> a = advance_motion<1>(s, n, r, dt, k);
+        update_point(s, n, r, dt, m, mode, q_bar, k, a.rho.lane(0), a.e.lane(0));
       }
     } catch (...) {
 #pragma omp critical

@@ -22,6 +22,10 @@ StepVote stable_time_step(const ParticleStore& s, const Rates& r, double h, doub
 
 /// Padé density step ρ_new = ρ (2 − ε)/(2 + ε), ε = −Δt (dρ/dt)/ρ, which keeps ρ > 0 for
 /// any compression rate (method.md §8).
-inline double pade_density(double rho, double eps) { return rho * (2.0 - eps) / (2.0 + eps); }
+/// For doubles and SIMD packs alike (simd/pack.hpp).
+template <class T>
+inline T pade_density(T rho, T eps) {
+  return rho * (T(2.0) - eps) / (T(2.0) + eps);
+}
 
 }  // namespace shard

@@ -34,11 +34,6 @@ struct Rates {
   Vec2 acceleration(std::size_t k) const {
     return hx.empty() ? Vec2(ax[k], ay[k]) : Vec2(ax[k] + hx[k], ay[k] + hy[k]);
   }
-  /// de/dt of particle k for the velocity v_mean at which the pair forces do their work.
-  double energy_rate(std::size_t k, const Vec2& v_mean) const {
-    const double e = power[k] - (ax[k] * v_mean.x() + ay[k] * v_mean.y());
-    return de_hoop.empty() ? e : e + de_hoop[k];
-  }
   /// Rate of deformation and spin of particle k (method.md §6).
   StrainRate strain_rate(std::size_t k) const {
     StrainRate d;
