@@ -52,6 +52,14 @@ void scatter(ParticleStore& s, std::size_t k, const PointState& p) {
   if (s.has_temperature) s.temperature[k] = p.temperature;
 }
 
+/// Rows [k, k + W) of the store's and the rates' arrays as packs.
+template <int W>
+struct RowsAt {
+  std::size_t k;
+  simd::Pack<W> operator()(const std::vector<double>& v) const { return simd::Pack<W>::load(&v[k]); }
+  void put(std::vector<double>& v, simd::Pack<W> x) const { x.store(&v[k]); }
+};
+
 /// Velocity and energy of rows [k, k + W) over dt, and their Padé density from the stage
 /// state's ρ (method.md §8): one source for the scalar rows (W = 1) and the packs. The pair
 /// forces work at the mean of the old and new velocities, de/dt = power − a_pair·v̄ + de_hoop
@@ -64,8 +72,7 @@ template <int W>
 Advanced<W> advance_motion(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
                            std::size_t k) {
   using R = simd::Pack<W>;
-  const auto at = [k](const std::vector<double>& v) { return R::load(&v[k]); };
-  const auto put = [k](std::vector<double>& v, R x) { x.store(&v[k]); };
+  const RowsAt<W> at{k};
   const R span(dt);
   const R eps = R(-dt) * at(r.drho) / at(s.rho);  // ε from the stage state's ρ
   const R rho = pade_density(at(n.rho), eps);
@@ -78,10 +85,10 @@ Advanced<W> advance_motion(ParticleStore& s, const ParticleStore& n, const Rates
   R rate = at(r.power) - (ax * vmx + ay * vmy);
   if (!r.de_hoop.empty()) rate = rate + at(r.de_hoop);
   const R e = at(n.e) + span * rate;
-  put(s.vx, vx1);
-  put(s.vy, vy1);
-  put(s.rho, rho);
-  put(s.e, e);
+  at.put(s.vx, vx1);
+  at.put(s.vy, vy1);
+  at.put(s.rho, rho);
+  at.put(s.e, e);
   return {rho, e};
 }
 
@@ -105,8 +112,7 @@ constexpr int kLanes = simd::kWidth;
 /// not elastic then go through update_point.
 void advance_lanes(ParticleStore& s, const ParticleStore& n, const Rates& r, double dt,
                    const Material& m, const Jh2ElasticPack& pack, std::size_t k) {
-  const auto at = [k](const std::vector<double>& v) { return Lanes::load(&v[k]); };
-  const auto put = [k](std::vector<double>& v, Lanes x) { x.store(&v[k]); };
+  const RowsAt<kLanes> at{k};
   const auto [rho, e] = advance_motion<kLanes>(s, n, r, dt, k);
   Jh2Lanes<kLanes> x{at(n.sxx), at(n.syy), at(n.sxy), at(n.szz), at(n.P),
                      at(n.D),   at(n.dP),  at(n.sig_e)};
@@ -114,22 +120,22 @@ void advance_lanes(ParticleStore& s, const ParticleStore& n, const Rates& r, dou
   const StrainRateLanes<kLanes> d{at(r.Lxx), at(r.Lyy), Lanes(0.5) * (lxy + lyx), at(r.Lzz),
                                   Lanes(0.5) * (lxy - lyx)};  // Rates::strain_rate
   const int elastic = pack.step(x, d, dt, rho).bits();
-  put(s.sxx, x.sxx);
-  put(s.syy, x.syy);
-  put(s.sxy, x.sxy);
-  put(s.szz, x.szz);
-  put(s.P, x.P);
-  put(s.sig_e, x.sig_e);
-  put(s.sig_e_prev, at(n.sig_e));
-  put(s.D, at(n.D));
-  put(s.dP, at(n.dP));
-  if (s.has_plastic) put(s.eps_p, at(n.eps_p) + Lanes(0.0));  // ε_p + Δε_p, Δε_p = 0
-  if (s.has_nonlocal) put(s.damage_driver, Lanes(0.0));
-  if (s.has_temperature) put(s.temperature, at(n.temperature));
+  at.put(s.sxx, x.sxx);
+  at.put(s.syy, x.syy);
+  at.put(s.sxy, x.sxy);
+  at.put(s.szz, x.szz);
+  at.put(s.P, x.P);
+  at.put(s.sig_e, x.sig_e);
+  at.put(s.sig_e_prev, at(n.sig_e));
+  at.put(s.D, at(n.D));
+  at.put(s.dP, at(n.dP));
+  if (s.has_plastic) at.put(s.eps_p, at(n.eps_p) + Lanes(0.0));  // ε_p + Δε_p, Δε_p = 0
+  if (s.has_nonlocal) at.put(s.damage_driver, Lanes(0.0));
+  if (s.has_temperature) at.put(s.temperature, at(n.temperature));
   Lanes cL, cS;
   pack.speeds(rho, cL, cS);
-  put(s.cL, cL);
-  put(s.cS, cS);
+  at.put(s.cL, cL);
+  at.put(s.cS, cS);
   if (elastic == (1 << kLanes) - 1) return;
   for (int l = 0; l < kLanes; ++l)
     if (!(elastic >> l & 1))

@@ -42,7 +42,8 @@ struct Simulation::Impl {
         h(h_),
         reach(c),
         gap{c.numerics.contact_gap, c.scene.spacing, c.scene.geometry == Geometry::axisymmetric},
-        schedule(kSkin * h_, max_wall_speed(c), plane_normals(c)) {}
+        schedule(kSkin * h_, fastest_plane(stage.images().planes()),
+                 plane_normals(stage.images().planes())) {}
 
   // Skin of the neighbour lists, in units of h [choice, measured with bench_scenes on the
   // glass-rod pair]: the pair pass reads only the entries within the support (the gradient
@@ -51,15 +52,15 @@ struct Simulation::Impl {
   // took 14 % of the step; at 0.3 h, every tenth step and 3–5 %, with 36 listed slots per
   // particle instead of 28.
   static constexpr double kSkin = 0.3;
-  static std::vector<Vec2> plane_normals(const Case& c) {  // as Images makes its planes
+  // The image planes (the axis and the walls) for the schedule: their normals and the fastest.
+  static std::vector<Vec2> plane_normals(const std::vector<MirrorPlane>& planes) {
     std::vector<Vec2> n;
-    if (c.scene.geometry == Geometry::axisymmetric) n.emplace_back(0.0, 1.0);
-    for (const WallSpec& w : c.walls) n.push_back(w.normal.normalized());
+    for (const MirrorPlane& p : planes) n.push_back(p.normal);
     return n;
   }
-  static double max_wall_speed(const Case& c) {
+  static double fastest_plane(const std::vector<MirrorPlane>& planes) {
     double v = 0;
-    for (const WallSpec& w : c.walls) v = std::max(v, w.velocity.norm());
+    for (const MirrorPlane& p : planes) v = std::max(v, p.velocity.norm());
     return v;
   }
 };
